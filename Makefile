@@ -1,0 +1,42 @@
+# Entry points for developers and CI: `make run` and `make test` are all you need.
+PYTHON ?= python3.11
+VENV := .venv
+STAMP := $(VENV)/.stamp
+DEPS_STAMP := $(VENV)/.requirements.stamp
+
+.PHONY: venv run test lint bench clean
+
+venv: $(STAMP)
+
+# Re-run pip only when the pins change.
+$(DEPS_STAMP): requirements.txt
+	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/python -m pip install -r requirements.txt
+	touch $@
+
+# Editable: code changes need no reinstall, only package metadata changes do.
+$(STAMP): $(DEPS_STAMP) setup.py setup.cfg
+	$(VENV)/bin/python -m pip install --no-build-isolation -e .
+	touch $@
+
+run: venv
+	$(VENV)/bin/ramming-sim demo
+
+# As root, isolate DDS in a private network namespace; otherwise rely on the
+# localhost-only discovery and per-run domain id that run_tests.sh sets.
+test: venv
+	if [ "$$(id -u)" = 0 ] && unshare -n ip link set lo up 2>/dev/null; then \
+		unshare -n sh -c 'ip link set lo up && scripts/run_tests.sh'; \
+	else \
+		scripts/run_tests.sh; \
+	fi
+
+lint: venv
+	$(VENV)/bin/ruff check ramming_sim test bench
+
+bench: venv
+	$(VENV)/bin/python bench/bench_ram.py
+
+clean:
+	rm -rf build install log .pytest_cache .ruff_cache *.egg-info bench/out
+	find . -name __pycache__ -not -path './$(VENV)/*' -prune -exec rm -rf {} +

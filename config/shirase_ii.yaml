@@ -1,0 +1,51 @@
+# Shirase II in plate ice: the single scenario file of ramming_sim.
+# Read by the sim node (--ros-args --params-file) and by `ramming-sim campaign`.
+# Units are SI unless a name says otherwise; see docs/model.md for each choice.
+/**/ramming_sim:
+  ros__parameters:
+    ship:
+      length_waterline: 126.0      # m (Table 1)
+      breadth: 28.0                # m (Table 1)
+      design_draft: 9.2            # m (Table 1)
+      depth: 16.0                  # m, keel to deck
+      stem_angle_deg: 19.0         # deg from horizontal (Table 1)
+      stem_knuckle_height: 3.0     # m above the waterline
+      stern_run_length: 15.0       # m
+      displacement: 20.0e6         # kg (Table 1, about 20,000 t)
+      kg: 8.5                      # m above keel
+      pitch_radius_of_gyration: 31.5   # m, 0.25 L
+      heave_damping_ratio: 0.1     # fraction of critical
+      pitch_damping_ratio: 0.1     # fraction of critical
+      resistance_coefficient: 1460.0   # N s^2/m^2 per m breadth: 1250 kN at 10.75 kt
+      bow_loaded_width: 6.0        # m, see docs/model.md
+    ice:
+      thickness: 4.0               # m
+      density: 916.0               # kg/m^3
+      youngs_modulus: 300.0e6      # Pa (Table 2)
+      flexural_strength: 0.5e6     # Pa (Table 2)
+      compressive_strength: 0.7e6  # Pa (Table 2)
+      friction: 0.1                # (Table 2)
+      restitution: 0.7             # (Table 2)
+      drag_coefficient: 0.5        # Eq. 7
+    water:
+      density: 1010.0              # kg/m^3
+      gravity: 9.8                 # m/s^2
+    sim:
+      dt: 0.0005                   # s
+      impulse_duration: 0.0005     # s
+      initial_speed: 5.0           # m/s
+      start_gap: 7.0               # m (contact 1.4 s after the start at 5 m/s)
+      ram_time_limit: 120.0        # s
+      ram_end_speed: 0.05          # m/s astern
+      ram_end_duration: 1.0        # s
+      ice_column_spacing: 0.05     # m
+      contact_tolerance: 0.01      # m
+      floe_circle_spacing: 0.5     # m
+      plate_window: 60.0           # m
+      max_floes: 24
+      floe_retire_distance: 150.0  # m
+      real_time_factor: 1.0        # node only: 0 = as fast as possible
+    publish_rate: 100.0            # Hz of simulated time
+    publish_clock: true
+    thrust_limit_ahead: 1.6e6      # N, whole ship
+    thrust_limit_astern: 1.2e6     # N, whole ship

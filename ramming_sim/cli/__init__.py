@@ -1,0 +1,1 @@
+"""The ``ramming-sim`` command line: batch work on the physics core, and log tools."""

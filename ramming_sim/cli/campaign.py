@@ -1,0 +1,107 @@
+"""``ramming-sim campaign``: consecutive rams under constant thrust, as in the paper.
+
+Each ram starts level at design draft, ``sim.start_gap`` before the current
+ice edge, at the initial speed; the floes of the previous ram are cleared.
+The paper neglects open-water resistance, so the campaign sets
+``ship.resistance_coefficient`` to 0 unless ``--resistance`` is given.
+"""
+
+import csv
+import json
+import math
+import sys
+
+from ..core import NumericalInstabilityError
+from ..core.ram import HISTORY_FIELDS, run_campaign
+from .scenario_args import add_scenario_arguments, scenario_from_args
+
+
+def add_arguments(parser):
+    parser.add_argument('--thickness', type=float, help='ice thickness h [m]')
+    parser.add_argument('--thrust', type=float, default=40.0,
+                        help='constant thrust [kN per m of breadth] (default 40)')
+    parser.add_argument('--initial-speed', type=float, help='speed at ram start [m/s]')
+    parser.add_argument('--rams', type=int, default=5, help='number of rams (default 5)')
+    parser.add_argument('--resistance', action='store_true',
+                        help='keep the open-water resistance of the scenario file')
+    parser.add_argument('--json', action='store_true', help='print one JSON object')
+    parser.add_argument('--history', metavar='CSV', help='write the sampled time history')
+    parser.add_argument('--bag', metavar='DIR', help='write a rosbag2 MCAP bag of the run')
+    add_scenario_arguments(parser)
+
+
+def campaign_scenario(args):
+    """The scenario of a campaign command line."""
+    extra = {}
+    if args.thickness is not None:
+        extra['ice.thickness'] = args.thickness
+    if args.initial_speed is not None:
+        extra['sim.initial_speed'] = args.initial_speed
+    if not args.resistance:
+        extra['ship.resistance_coefficient'] = 0.0
+    return scenario_from_args(args, extra)
+
+
+def summary(scenario, thrust_kn, campaign):
+    """The campaign as the JSON object of the command."""
+    rams = [{'index': r.index, 'arrival_point_m': round(r.arrival_point, 4),
+             'penetration_m': None if r.penetration is None else round(r.penetration, 4),
+             'max_pitch_deg': round(r.max_pitch_deg, 4), 'floes_broken': r.floes_broken,
+             'duration_s': round(r.duration, 4), 'timed_out': r.timed_out,
+             'impact_speed_m_s': None if math.isnan(r.impact_speed)
+             else round(r.impact_speed, 4)} for r in campaign.rams]
+    later = [r['penetration_m'] for r in rams[1:]]
+    return {'thickness_m': scenario.ice.thickness, 'thrust_kN_per_m': thrust_kn,
+            'initial_speed_m_s': scenario.sim.initial_speed, 'rams': rams,
+            'avg_penetration_m': round(sum(later) / len(later), 4) if later else None,
+            'avg_max_pitch_deg': round(sum(r['max_pitch_deg'] for r in rams) / len(rams), 4)}
+
+
+def print_table(result, stream=sys.stdout):
+    print(f"h = {result['thickness_m']:g} m, thrust = {result['thrust_kN_per_m']:g} kN/m, "
+          f"initial speed = {result['initial_speed_m_s']:g} m/s", file=stream)
+    print(f"{'ram':>4} {'arrival [m]':>12} {'penetration [m]':>16} {'max pitch [deg]':>16} "
+          f"{'floes':>6} {'duration [s]':>13}", file=stream)
+    for r in result['rams']:
+        pen = '-' if r['penetration_m'] is None else f"{r['penetration_m']:.2f}"
+        flag = ' timed out' if r['timed_out'] else ''
+        print(f"{r['index']:>4} {r['arrival_point_m']:>12.2f} {pen:>16} "
+              f"{r['max_pitch_deg']:>16.2f} {r['floes_broken']:>6} {r['duration_s']:>13.2f}"
+              f'{flag}', file=stream)
+    avg = result['avg_penetration_m']
+    print(f"average penetration (rams 2..n): {'-' if avg is None else f'{avg:.2f}'} m, "
+          f"average max pitch: {result['avg_max_pitch_deg']:.2f} deg", file=stream)
+
+
+def write_history(path, history):
+    with open(path, 'w', newline='', encoding='utf-8') as stream:
+        writer = csv.writer(stream)
+        writer.writerow(HISTORY_FIELDS)
+        writer.writerows(history)
+
+
+def run(args):
+    if args.rams < 1:
+        print('ramming-sim campaign: --rams must be at least 1', file=sys.stderr)
+        return 2
+    scenario = campaign_scenario(args)
+    recorder = None
+    if args.bag:
+        from ..logs.offline import CampaignBagRecorder
+        recorder = CampaignBagRecorder(args.bag, scenario)
+    try:
+        campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder)
+    except NumericalInstabilityError as error:
+        print(f'ramming-sim campaign: {error}', file=sys.stderr)
+        return 3
+    finally:
+        if recorder is not None:
+            recorder.close()
+    result = summary(scenario, args.thrust, campaign)
+    if args.history:
+        write_history(args.history, campaign.history)
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print_table(result)
+    return 0

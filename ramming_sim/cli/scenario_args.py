@@ -1,0 +1,49 @@
+"""Command-line flags for every scenario parameter, shared by the batch commands."""
+
+from ..params import GROUPS, ParameterError, limit_of, names
+from ..scenario_file import load_scenario
+
+
+def flag_of(name):
+    """``ice.youngs_modulus`` -> ``--ice-youngs-modulus``."""
+    return '--' + name.replace('.', '-').replace('_', '-')
+
+
+def add_scenario_arguments(parser):
+    """``--config FILE``, ``--set NAME=VALUE`` and one flag per parameter."""
+    group = parser.add_argument_group('scenario (defaults: config/shirase_ii.yaml)')
+    group.add_argument('--config', metavar='FILE',
+                       help='scenario file in the ros__parameters form')
+    group.add_argument('--set', metavar='NAME=VALUE', action='append', default=[],
+                       help='override a parameter by its dotted name, e.g. ice.friction=0.05')
+    for name in names():
+        if name.split('.')[0] not in GROUPS:
+            continue
+        limit = limit_of(name)
+        group.add_argument(flag_of(name), dest=name, type=float, default=None,
+                           metavar=limit.unit.split(' ')[0].upper() if limit.unit != '1'
+                           else 'X', help=f'{limit.description} [{limit.unit}]')
+
+
+def scenario_from_args(args, extra=None):
+    """The scenario of a command: file, then ``--set``, then explicit flags, then ``extra``."""
+    overrides = {}
+    for item in args.set:
+        name, sep, value = item.partition('=')
+        if not sep:
+            raise ParameterError(f'--set {item}: expected NAME=VALUE')
+        try:
+            overrides[name.strip()] = float(value)
+        except ValueError:
+            raise ParameterError(f'{name.strip()}: expected a number, got {value!r}') from None
+    for name in names():
+        value = getattr(args, name, None)
+        if value is not None:
+            overrides[name] = value
+    overrides.update(extra or {})
+    return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS)
+
+
+#: keys of the scenario file that configure the ROS node, not the physics
+NODE_SETTINGS = ('publish_rate', 'publish_clock', 'sim.real_time_factor',
+                 'thrust_limit_ahead', 'thrust_limit_astern')

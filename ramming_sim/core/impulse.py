@@ -1,0 +1,122 @@
+"""Collision response by instantaneous impulses (Eq. 6) with Coulomb friction."""
+
+from numba import njit
+
+from .geometry import cross, point_velocity
+from .model import (
+    OUT_CONTACT_M,
+    OUT_CONTACT_X,
+    OUT_CONTACT_Z,
+    OUT_FRICTION_M,
+    OUT_FRICTION_X,
+    OUT_FRICTION_Z,
+    OUT_TOUCHING,
+    PLATE,
+    SHIP,
+)
+
+
+@njit(cache=True)
+def impulse_magnitude(v_rel, restitution, inv_mass_a, inv_mass_b, inv_inertia_a,
+                      inv_inertia_b, ra_x_n, rb_x_n):
+    """j = -(1 + e) v_rel / (1/m_a + 1/m_b + (r_a x n)^2 / I_a + (r_b x n)^2 / I_b), Eq. 6.
+
+    The 2D form of Baraff's impulse; ``ra_x_n`` is the scalar cross product
+    of the lever arm of body a with the contact normal. Eq. 6 as printed
+    pairs each inverse inertia with the other body's lever arm: a typo.
+    """
+    k = inv_mass_a + inv_mass_b + inv_inertia_a * ra_x_n ** 2 + inv_inertia_b * rb_x_n ** 2
+    return -(1.0 + restitution) * v_rel / k
+
+
+@njit(cache=True)
+def _apply(d, body, jx, jz, rx, rz):
+    if body < 0:
+        return
+    d.v[body, 0] += jx * d.inv_mass[body]
+    d.v[body, 1] += jz * d.inv_mass[body]
+    d.v[body, 2] += cross(rx, rz, jx, jz) * d.inv_inertia[body]
+
+
+@njit(cache=True)
+def _relative_velocity(d, a, b, rax, raz, rbx, rbz):
+    vx, vz = point_velocity(d.v[a], rax, raz)
+    if b >= 0:
+        ux, uz = point_velocity(d.v[b], rbx, rbz)
+        vx -= ux
+        vz -= uz
+    return vx, vz
+
+
+@njit(cache=True)
+def _record_on_ship(m, d, body, sign, jnx, jnz, jtx, jtz, rx, rz):
+    """Impulse on the ship as peak force over ``impulse_duration`` (contact and friction)."""
+    if body != SHIP:
+        return
+    f = sign / m.impulse_duration
+    out = d.out
+    out[OUT_CONTACT_X] += f * jnx
+    out[OUT_CONTACT_Z] += f * jnz
+    out[OUT_CONTACT_M] += f * cross(rx, rz, jnx, jnz)
+    out[OUT_FRICTION_X] += f * jtx
+    out[OUT_FRICTION_Z] += f * jtz
+    out[OUT_FRICTION_M] += f * cross(rx, rz, jtx, jtz)
+    out[OUT_TOUCHING] = 1.0
+
+
+@njit(cache=True)
+def resolve_contacts(m, d):
+    """Apply one normal and one friction impulse per contact of this step, in order."""
+    for k in range(d.n_contacts[0]):
+        c = d.contacts[k]
+        a, b = int(c[0]), int(c[1])
+        px, pz, nx, nz = c[2], c[3], c[4], c[5]
+        rax, raz = px - d.q[a, 0], pz - d.q[a, 1]
+        rbx = rbz = 0.0
+        inv_mb = inv_ib = 0.0
+        if b != PLATE:
+            rbx, rbz = px - d.q[b, 0], pz - d.q[b, 1]
+            inv_mb, inv_ib = d.inv_mass[b], d.inv_inertia[b]
+        vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
+        v_n = vx * nx + vz * nz
+        if v_n >= 0.0:
+            continue
+        j = impulse_magnitude(v_n, m.restitution, d.inv_mass[a], inv_mb, d.inv_inertia[a],
+                              inv_ib, cross(rax, raz, nx, nz), cross(rbx, rbz, nx, nz))
+        _apply(d, a, j * nx, j * nz, rax, raz)
+        _apply(d, b, -j * nx, -j * nz, rbx, rbz)
+        tx, tz = -nz, nx
+        vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
+        v_t = vx * tx + vz * tz
+        kt = (d.inv_mass[a] + inv_mb + d.inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
+              + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
+        jt = min(max(-v_t / kt, -m.friction * j), m.friction * j)
+        _apply(d, a, jt * tx, jt * tz, rax, raz)
+        _apply(d, b, -jt * tx, -jt * tz, rbx, rbz)
+        _record_on_ship(m, d, a, 1.0, j * nx, j * nz, jt * tx, jt * tz, rax, raz)
+        _record_on_ship(m, d, b, -1.0, j * nx, j * nz, jt * tx, jt * tz, rbx, rbz)
+
+
+@njit(cache=True)
+def correct_positions(m, d):
+    """Push floes out of what they penetrate (not a force: a projection of positions).
+
+    Impulses stop approach but cannot undo an overlap (a floe is born inside
+    the crushed seat, buoyancy keeps pressing a submerged floe up). A fixed
+    fraction of the depth beyond a small slop is removed per step, shared by
+    the inverse masses of two floes; the ship and the plate are not moved.
+    """
+    for k in range(d.n_contacts[0]):
+        c = d.contacts[k]
+        a, b = int(c[0]), int(c[1])
+        excess = c[6] - m.penetration_slop
+        if excess <= 0.0:
+            continue
+        shift = m.position_correction * excess
+        if b >= 1:
+            share_a = d.inv_mass[a] / (d.inv_mass[a] + d.inv_mass[b])
+            d.q[b, 0] -= shift * (1.0 - share_a) * c[4]
+            d.q[b, 1] -= shift * (1.0 - share_a) * c[5]
+            shift *= share_a
+        d.q[a, 0] += shift * c[4]
+        d.q[a, 1] += shift * c[5]

@@ -1,0 +1,137 @@
+"""Model (constants) and Data (mutable state) of the simulation, as arrays.
+
+As MuJoCo separates mjModel and mjData: :class:`Model` is built once from a
+:class:`~ramming_sim.params.Scenario` and never changes during a run;
+:class:`Data` holds every mutable array the step writes. Both are
+NamedTuples of floats and numpy arrays so the compiled step takes them as
+they are.
+
+Bodies: index 0 is the ship, 1..max_floes are floe slots. The intact plate
+is not a body: it has no motion and an infinite mass.
+"""
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from .hull import build_hull
+from .ice import bearing_force, breaking_length, freeboard
+
+SHIP = 0
+#: index of the plate as the second body of a contact
+PLATE = -1
+#: most contact circles on one floe outline
+MAX_CIRCLES = 512
+#: step outputs (per-step force on the ship, N per m of breadth, N m per m)
+OUT_CONTACT_X, OUT_CONTACT_Z, OUT_CONTACT_M = 0, 1, 2
+OUT_FRICTION_X, OUT_FRICTION_Z, OUT_FRICTION_M = 3, 4, 5
+OUT_PLATE_VERTICAL, OUT_CRUSH_LENGTH, OUT_TOUCHING = 6, 7, 8
+OUT_THRUST = 9
+N_OUT = 10
+
+
+class Model(NamedTuple):
+    """Constants of one run (SI, per metre of breadth)."""
+
+    dt: float
+    gravity: float
+    water_density: float
+    # ship
+    ship_mass: float
+    ship_inertia: float
+    kappa: float
+    hull: np.ndarray            # (n, 2) closed outline, body frame
+    heave_damping: float        # N s/m
+    pitch_damping: float        # N m s
+    resistance: float           # N s^2/m^2
+    loaded_width: float         # m
+    # ice material
+    ice_density: float
+    compressive_strength: float
+    friction: float
+    restitution: float
+    drag_coefficient: float
+    impulse_duration: float
+    # numerics
+    column_spacing: float
+    contact_tolerance: float
+    friction_speed: float       # m/s below which friction is proportional to sliding speed
+    position_correction: float  # fraction of penetration removed per step
+    penetration_slop: float     # m of penetration left uncorrected
+
+
+class Data(NamedTuple):
+    """Mutable state: bodies, plate and per-step outputs."""
+
+    time: np.ndarray        # (1,) s
+    q: np.ndarray           # (B, 3) x, z, pitch angle (rad, bow-up positive)
+    v: np.ndarray           # (B, 3) vx, vz, angular rate (rad/s)
+    inv_mass: np.ndarray    # (B,) 1/kg per m of breadth; 0 for empty slots
+    inv_inertia: np.ndarray  # (B,)
+    size: np.ndarray        # (B, 2) floe length and thickness (m)
+    alive: np.ndarray       # (B,) bool
+    circles: np.ndarray     # (B, MAX_CIRCLES, 2) floe contact circles, body frame
+    n_circles: np.ndarray   # (B,) int
+    circle_radius: np.ndarray  # (B,) m
+    plate: np.ndarray       # (5,) edge x, top z, bottom z, thickness, bearing force P (N)
+    columns: np.ndarray     # (N,) top z of each ice column ahead of the edge (crushed seat)
+    out: np.ndarray         # (N_OUT,) outputs of the last step
+    contacts: np.ndarray    # (C, 7) a, b, px, pz, nx, nz, depth of this step's contacts
+    n_contacts: np.ndarray  # (1,) int
+
+
+PLATE_EDGE, PLATE_TOP, PLATE_BOTTOM, PLATE_THICKNESS, PLATE_BEARING = range(5)
+
+
+def build_model(scenario):
+    """The constant :class:`Model` and the :class:`HullGeometry` of a scenario."""
+    ship, ice, water, sim = scenario.ship, scenario.ice, scenario.water, scenario.sim
+    hull = build_hull(ship, water)
+    model = Model(
+        dt=sim.dt, gravity=water.gravity, water_density=water.density,
+        ship_mass=hull.mass, ship_inertia=hull.inertia, kappa=hull.kappa,
+        hull=np.ascontiguousarray(hull.outline),
+        heave_damping=2.0 * ship.heave_damping_ratio * math.sqrt(hull.heave_stiffness
+                                                                 * hull.mass),
+        pitch_damping=2.0 * ship.pitch_damping_ratio * math.sqrt(
+            max(hull.pitch_stiffness, 0.0) * hull.inertia),
+        resistance=ship.resistance_coefficient, loaded_width=ship.bow_loaded_width,
+        ice_density=ice.density, compressive_strength=ice.compressive_strength,
+        friction=ice.friction, restitution=ice.restitution,
+        drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
+        column_spacing=sim.ice_column_spacing, contact_tolerance=sim.contact_tolerance,
+        friction_speed=0.01, position_correction=0.2, penetration_slop=0.005)
+    return model, hull
+
+
+def new_data(scenario, model):
+    """Fresh state: no floes, an intact plate whose edge is at x = 0, the ship at rest."""
+    n_bodies = 1 + int(scenario.sim.max_floes)
+    n_columns = int(math.ceil(scenario.sim.plate_window / scenario.sim.ice_column_spacing))
+    data = Data(
+        time=np.zeros(1), q=np.zeros((n_bodies, 3)), v=np.zeros((n_bodies, 3)),
+        inv_mass=np.zeros(n_bodies), inv_inertia=np.zeros(n_bodies),
+        size=np.zeros((n_bodies, 2)), alive=np.zeros(n_bodies, dtype=np.bool_),
+        circles=np.zeros((n_bodies, MAX_CIRCLES, 2)),
+        n_circles=np.zeros(n_bodies, dtype=np.int64), circle_radius=np.zeros(n_bodies),
+        plate=np.zeros(5), columns=np.zeros(n_columns), out=np.zeros(N_OUT),
+        contacts=np.zeros((4 * n_bodies * n_bodies, 7)), n_contacts=np.zeros(1, np.int64))
+    data.alive[SHIP] = True
+    data.inv_mass[SHIP] = 1.0 / model.ship_mass
+    data.inv_inertia[SHIP] = 1.0 / model.ship_inertia
+    set_plate(data, scenario.ice, scenario.water, 0.0)
+    return data
+
+
+def set_plate(data, ice, water, edge_x):
+    """An intact plate of the given ice with its vertical edge at ``edge_x``."""
+    top = freeboard(ice.thickness, ice.density, water.density)
+    data.plate[:] = (edge_x, top, top - ice.thickness, ice.thickness,
+                     bearing_force(ice.flexural_strength, ice.thickness))
+    data.columns[:] = top
+
+
+def plate_breaking_length(ice, water):
+    """Breaking length of the plate (Eq. 5) for the given ice (m)."""
+    return breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity)

@@ -1,0 +1,310 @@
+"""The simulator: the compiled step plus floe births and retirements, as events.
+
+:class:`Simulator` owns one :class:`~ramming_sim.core.model.Model` and one
+:class:`~ramming_sim.core.model.Data`. :meth:`Simulator.advance` runs the
+compiled stages and, when the plate fails, queues the floe birth and the new
+edge, then carries on; it returns what happened as events instead of calling
+back. Thrust is per metre of breadth (N/m) here, as in the paper.
+"""
+
+from dataclasses import dataclass, replace
+import math
+
+import numpy as np
+
+from .model import (
+    MAX_CIRCLES,
+    N_OUT,
+    OUT_CONTACT_M,
+    OUT_CONTACT_X,
+    OUT_CONTACT_Z,
+    OUT_CRUSH_LENGTH,
+    OUT_FRICTION_M,
+    OUT_FRICTION_X,
+    OUT_FRICTION_Z,
+    OUT_PLATE_VERTICAL,
+    OUT_THRUST,
+    OUT_TOUCHING,
+    PLATE_BOTTOM,
+    PLATE_EDGE,
+    PLATE_THICKNESS,
+    PLATE_TOP,
+    SHIP,
+    build_model,
+    new_data,
+    plate_breaking_length,
+    set_plate,
+)
+from .step import BROKE, UNSTABLE, run_steps
+
+
+class NumericalInstabilityError(RuntimeError):
+    """The state left the model's validity (NaN, runaway pitch): results are void."""
+
+
+@dataclass(frozen=True)
+class BreakEvent:
+    """Bending failure of the plate (Eq. 4) and the floe it released (Eq. 5)."""
+
+    time: float             # s
+    vertical_force: float   # N per m of breadth, from the plate on the ship
+    bearing_force: float    # N, P = 0.518 sigma_f h^2
+    crack_x: float          # m, new edge
+    floe_length: float      # m, breaking length
+    floe_id: int
+
+
+@dataclass(frozen=True)
+class Floe:
+    """A live floe in the world frame."""
+
+    id: int
+    x: float
+    z: float
+    angle: float    # rad, counter-clockwise in (x, z)
+    length: float
+    thickness: float
+    vx: float
+    vz: float
+
+
+@dataclass(frozen=True)
+class Sample:
+    """Outputs averaged over the steps of one :meth:`Simulator.advance` call."""
+
+    contact: np.ndarray     # (3,) force x, z (N/m) and pitch moment (N m/m), bow-up positive
+    friction: np.ndarray    # (3,)
+    plate_vertical: float   # N/m
+    crush_length: float     # m (A_c per m of breadth)
+    touching: bool
+    thrust: float           # N/m applied
+
+
+def floe_circles(length, thickness, spacing):
+    """Contact circles on the outline of a floe (body frame) and their radius.
+
+    Circle centres lie on the rectangle inset by the radius, so the circles
+    just fill the outline; there are at most MAX_CIRCLES.
+    """
+    perimeter = 2.0 * (length + thickness)
+    spacing = max(spacing, perimeter / (MAX_CIRCLES - 8))
+    radius = min(0.5 * spacing, 0.25 * min(length, thickness))
+    hx, hz = 0.5 * length - radius, 0.5 * thickness - radius
+    nx = max(int(math.ceil(2 * hx / spacing)), 1)
+    nz = max(int(math.ceil(2 * hz / spacing)), 1)
+    xs = np.linspace(-hx, hx, nx + 1)
+    zs = np.linspace(-hz, hz, nz + 1)
+    points = np.concatenate([
+        np.column_stack([xs, np.full_like(xs, -hz)]),
+        np.column_stack([np.full(nz - 1, hx), zs[1:-1]]),
+        np.column_stack([xs[::-1], np.full_like(xs, hz)]),
+        np.column_stack([np.full(nz - 1, -hx), zs[-2:0:-1]]),
+    ])
+    return points, radius
+
+
+class Simulator:
+    """A ship, a plate and its floes, stepped at a fixed dt."""
+
+    def __init__(self, scenario):
+        self.scenario = scenario
+        self.model, self.hull = build_model(scenario)
+        self.data = new_data(scenario, self.model)
+        self._ids = np.zeros(len(self.data.alive), dtype=np.int64)
+        self._pending_ice = scenario.ice
+        self._next_floe_id = 1
+        self._mean = np.zeros(N_OUT)
+        self._peak = np.zeros(1)
+        self.sample = self._make_sample(np.zeros(N_OUT))
+        self.place_ship_for_ram()
+
+    # --- state set-up -------------------------------------------------------------------
+    def place_ship_for_ram(self, speed=None, gap=None):
+        """Ship level at design draft, ``gap`` before the current ice edge, at ``speed``.
+
+        The gap is measured from the foremost hull point at the height of the
+        ice top (where it first touches a vertical edge) to the edge.
+        """
+        sim = self.scenario.sim
+        speed = sim.initial_speed if speed is None else speed
+        gap = sim.start_gap if gap is None else gap
+        first_touch = self._hull_x_at_height(self.data.plate[PLATE_TOP])
+        self.data.q[SHIP] = (self.data.plate[PLATE_EDGE] - gap - first_touch,
+                             self.hull.cg_hull[1], 0.0)
+        self.data.v[SHIP] = (speed, 0.0, 0.0)
+        self._peak[0] = -np.inf
+
+    def clear_floes(self):
+        """Retire every floe (the paper clears the floes of one ram before the next)."""
+        self.data.alive[1:] = False
+        self.data.inv_mass[1:] = 0.0
+        self.data.inv_inertia[1:] = 0.0
+
+    def reset(self):
+        """A fresh plate with its edge at x = 0 and the ship at its ram start state."""
+        self.data = new_data(self.scenario, self.model)
+        self._pending_ice = self.scenario.ice
+        self.place_ship_for_ram()
+
+    def set_ice(self, ice):
+        """Ice parameters for ice not yet reached: they apply from the next crack on."""
+        self._pending_ice = ice
+
+    def _hull_x_at_height(self, z):
+        """Body-frame x of the foremost lower-boundary point at world height ``z``, level ship."""
+        z_body = z - self.hull.cg_hull[1]
+        best = -np.inf
+        lower = self.hull.lower
+        for (ax, az), (bx, bz) in zip(lower[:-1], lower[1:]):
+            if min(az, bz) <= z_body <= max(az, bz) and az != bz:
+                best = max(best, ax + (z_body - az) * (bx - ax) / (bz - az))
+        return best
+
+    # --- stepping -----------------------------------------------------------------------
+    def advance(self, n_steps, thrust):
+        """Run ``n_steps`` at ``thrust`` (N per m of breadth); returns the list of events."""
+        events = []
+        left = int(n_steps)
+        total = np.zeros(N_OUT)
+        taken = 0
+        while left > 0:
+            steps, reason = run_steps(self.model, self.data, float(thrust), left,
+                                      self._mean, self.hull.stem_waterline, self._peak)
+            total += self._mean * steps
+            taken += steps
+            left -= steps
+            if reason == UNSTABLE:
+                raise NumericalInstabilityError(
+                    f'numerical instability at t = {self.time:.4f} s: ship state '
+                    f'{self.data.q[SHIP].tolist()}; no results are reported')
+            if reason == BROKE:
+                events.append(self._break())
+        self._retire_floes()
+        self.sample = self._make_sample(total / max(taken, 1))
+        return events
+
+    def _make_sample(self, mean):
+        return Sample(contact=mean[[OUT_CONTACT_X, OUT_CONTACT_Z, OUT_CONTACT_M]].copy(),
+                      friction=mean[[OUT_FRICTION_X, OUT_FRICTION_Z, OUT_FRICTION_M]].copy(),
+                      plate_vertical=float(mean[OUT_PLATE_VERTICAL]),
+                      crush_length=float(mean[OUT_CRUSH_LENGTH]),
+                      touching=bool(mean[OUT_TOUCHING] > 0.0), thrust=float(mean[OUT_THRUST]))
+
+    # --- births and retirements ---------------------------------------------------------
+    def _break(self):
+        """The plate within the breaking length becomes a floe; a new vertical edge."""
+        d = self.data
+        ice, water = self.scenario.ice, self.scenario.water
+        ice_here = replace(ice, thickness=float(d.plate[PLATE_THICKNESS]))
+        length = plate_breaking_length(ice_here, water)
+        edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
+        event = BreakEvent(time=self.time,
+                           vertical_force=float(d.out[OUT_PLATE_VERTICAL]),
+                           bearing_force=float(d.plate[4]), crack_x=edge + length,
+                           floe_length=length, floe_id=self._next_floe_id)
+        self._spawn_floe(edge + 0.5 * length, 0.5 * (top + bottom), length, top - bottom)
+        shift = int(round(length / self.model.column_spacing))
+        kept = d.columns[shift:].copy()
+        set_plate(d, self._pending_ice, water, edge + length)
+        d.columns[:len(kept)] = np.minimum(kept + (d.plate[PLATE_TOP] - top), d.plate[PLATE_TOP])
+        return event
+
+    def _spawn_floe(self, x, z, length, thickness):
+        d = self.data
+        free = np.flatnonzero(~d.alive[1:]) + 1
+        if len(free) == 0:
+            self._retire(self._oldest_floe())
+            free = np.flatnonzero(~d.alive[1:]) + 1
+        b = int(free[0])
+        mass = self.scenario.ice.density * length * thickness
+        points, radius = floe_circles(length, thickness, self.scenario.sim.floe_circle_spacing)
+        d.q[b] = (x, z, 0.0)
+        d.v[b] = 0.0
+        d.size[b] = (length, thickness)
+        d.inv_mass[b] = 1.0 / mass
+        d.inv_inertia[b] = 12.0 / (mass * (length ** 2 + thickness ** 2))
+        d.circles[b, :len(points)] = points
+        d.n_circles[b] = len(points)
+        d.circle_radius[b] = radius
+        d.alive[b] = True
+        self._ids[b] = self._next_floe_id
+        self._next_floe_id += 1
+
+    def _oldest_floe(self):
+        alive = np.flatnonzero(self.data.alive[1:]) + 1
+        return int(alive[np.argmin(self._ids[alive])])
+
+    def _retire(self, b):
+        self.data.alive[b] = False
+        self.data.inv_mass[b] = 0.0
+        self.data.inv_inertia[b] = 0.0
+
+    def _retire_floes(self):
+        """Floes farther than ``floe_retire_distance`` from the ship leave the region."""
+        d = self.data
+        limit = self.scenario.sim.floe_retire_distance
+        for b in np.flatnonzero(d.alive[1:]) + 1:
+            if (abs(d.q[b, 0] - d.q[SHIP, 0]) > limit or abs(d.q[b, 1]) > limit):
+                self._retire(int(b))
+
+    # --- observation --------------------------------------------------------------------
+    @property
+    def time(self):
+        """Simulated time since the last :meth:`reset` (s)."""
+        return float(self.data.time[0])
+
+    @property
+    def ship_pose(self):
+        """(x, z, pitch) of the centre of gravity; pitch in rad, bow-up positive."""
+        return tuple(float(v) for v in self.data.q[SHIP])
+
+    @property
+    def ship_velocity(self):
+        """(vx, vz, pitch rate) in the world frame."""
+        return tuple(float(v) for v in self.data.v[SHIP])
+
+    @property
+    def bow_x(self):
+        """World x of the stem at the design waterline (the 'bow' of the arrival point)."""
+        x, z, pitch = self.ship_pose
+        bx, bz = self.hull.stem_waterline
+        return x + math.cos(pitch) * bx - math.sin(pitch) * bz
+
+    @property
+    def furthest_bow_x(self):
+        """Furthest bow x since the ship was last placed for a ram (every step counted)."""
+        return float(self._peak[0])
+
+    @property
+    def plate_edge(self):
+        return float(self.data.plate[PLATE_EDGE])
+
+    @property
+    def plate_thickness(self):
+        return float(self.data.plate[PLATE_THICKNESS])
+
+    def ice_thickness_at(self, x):
+        """Plate ice thickness under world x (crushed seat included), 0 in open water."""
+        d = self.data
+        edge = d.plate[PLATE_EDGE]
+        if x < edge:
+            return 0.0
+        i = int((x - edge) / self.model.column_spacing)
+        top = d.columns[i] if i < len(d.columns) else d.plate[PLATE_TOP]
+        return float(max(top - d.plate[PLATE_BOTTOM], 0.0))
+
+    def floes(self):
+        """Live floes, oldest first."""
+        d = self.data
+        alive = np.flatnonzero(d.alive[1:]) + 1
+        alive = alive[np.argsort(self._ids[alive])]
+        return [Floe(int(self._ids[b]), *(float(v) for v in d.q[b]), float(d.size[b, 0]),
+                     float(d.size[b, 1]), float(d.v[b, 0]), float(d.v[b, 1])) for b in alive]
+
+    def hull_outline_world(self):
+        """The hull profile in the world frame, (n, 2)."""
+        x, z, pitch = self.ship_pose
+        c, s = math.cos(pitch), math.sin(pitch)
+        local = self.hull.outline
+        return np.column_stack([x + c * local[:, 0] - s * local[:, 1],
+                                z + s * local[:, 0] + c * local[:, 1]])

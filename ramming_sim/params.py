@@ -1,0 +1,201 @@
+"""Scenario parameters: frozen, validated dataclasses (the model's constants).
+
+Every value is SI unless its name says otherwise (``*_deg``). The defaults are
+Shirase II (Table 1 of the paper) and the ice of Table 2. A parameter is
+addressed by a dotted name ``group.field`` (``ice.thickness``), which is also
+its ROS parameter name and its key in ``config/shirase_ii.yaml``.
+"""
+
+from dataclasses import asdict, dataclass, field, fields, replace
+import math
+
+
+class ParameterError(ValueError):
+    """A parameter is unknown, of the wrong type, or outside its allowed range."""
+
+
+@dataclass(frozen=True)
+class Limit:
+    """Allowed range of one parameter, with its unit and meaning for users."""
+
+    low: float
+    high: float
+    unit: str
+    description: str
+    low_open: bool = True
+
+    def admits(self, value):
+        above = value > self.low if self.low_open else value >= self.low
+        return above and value <= self.high
+
+    def text(self):
+        left = '(' if self.low_open else '['
+        return f'{left}{self.low:g}, {self.high:g}]'
+
+
+def _p(default, low, high, unit, description, low_open=True):
+    """A dataclass field carrying its allowed range as metadata."""
+    return field(default=default,
+                 metadata={'limit': Limit(low, high, unit, description, low_open)})
+
+
+class _Validated:
+    """Base of the parameter groups: check every field against its limit."""
+
+    GROUP = ''
+
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            name = f'{self.GROUP}.{f.name}'
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ParameterError(f'{name}: expected a number, got {value!r}')
+            limit = f.metadata['limit']
+            if not math.isfinite(value) or not limit.admits(value):
+                raise ParameterError(
+                    f'{name} = {value!r} is outside the allowed range {limit.text()} '
+                    f'{limit.unit} ({limit.description})')
+            object.__setattr__(self, f.name, float(value))
+
+
+@dataclass(frozen=True)
+class ShipParams(_Validated):
+    """Shirase II principal dimensions (Table 1) and the 2D hull model's choices."""
+
+    GROUP = 'ship'
+    length_waterline: float = _p(126.0, 10.0, 500.0, 'm', 'length of the design waterline')
+    breadth: float = _p(28.0, 1.0, 100.0, 'm', 'maximum breadth; 2D forces are per metre of it')
+    design_draft: float = _p(9.2, 0.5, 30.0, 'm', 'draft at which the ship floats level')
+    depth: float = _p(16.0, 1.0, 50.0, 'm', 'moulded depth, keel to deck')
+    stem_angle_deg: float = _p(19.0, 5.0, 80.0, 'deg', 'bow (stem) angle from the horizontal')
+    stem_knuckle_height: float = _p(3.0, 0.5, 20.0, 'm',
+                                    'height above the waterline to which the stem keeps '
+                                    'its angle before the steeper upper bow')
+    stern_run_length: float = _p(15.0, 0.0, 100.0, 'm',
+                                 'horizontal length of the aft run from the keel up to the '
+                                 'stern at the waterline', low_open=False)
+    displacement: float = _p(20.0e6, 1.0e5, 1.0e9, 'kg', 'displacement of the whole ship')
+    kg: float = _p(8.5, 0.0, 50.0, 'm', 'height of the centre of gravity above the keel')
+    pitch_radius_of_gyration: float = _p(31.5, 1.0, 200.0, 'm',
+                                         'radius of gyration in pitch (about 0.25 L)')
+    heave_damping_ratio: float = _p(0.1, 0.0, 1.0, '1',
+                                    'radiation damping in heave, fraction of critical',
+                                    low_open=False)
+    pitch_damping_ratio: float = _p(0.1, 0.0, 1.0, '1',
+                                    'radiation damping in pitch, fraction of critical',
+                                    low_open=False)
+    resistance_coefficient: float = _p(0.0, 0.0, 1.0e5, 'N s^2/m^2 per m of breadth',
+                                       "open-water resistance R = c v|v| (0 = the paper's "
+                                       'no-resistance assumption)', low_open=False)
+    bow_loaded_width: float = _p(6.0, 0.1, 100.0, 'm',
+                                 'width of ice loaded by the bow near the stem; the 2D '
+                                 'vertical force per metre times this width is compared '
+                                 'with the bearing force P (Eq. 4)')
+
+
+@dataclass(frozen=True)
+class IceParams(_Validated):
+    """Plate ice and its mechanical properties (Table 2)."""
+
+    GROUP = 'ice'
+    thickness: float = _p(4.5, 0.0, 30.0, 'm', 'thickness h of the plate ice')
+    density: float = _p(916.0, 0.0, 2000.0, 'kg/m^3', 'density of ice')
+    youngs_modulus: float = _p(300.0e6, 0.0, 1.0e11, 'Pa', "Young's modulus E")
+    flexural_strength: float = _p(0.5e6, 0.0, 1.0e8, 'Pa', 'flexural strength sigma_f')
+    compressive_strength: float = _p(0.7e6, 0.0, 1.0e9, 'Pa', 'compressive strength sigma_c')
+    friction: float = _p(0.1, 0.0, 1.0, '1', 'ship-ice and ice-ice friction coefficient f_i',
+                         low_open=False)
+    restitution: float = _p(0.7, 0.0, 1.0, '1', 'coefficient of restitution epsilon (Eq. 6)',
+                            low_open=False)
+    drag_coefficient: float = _p(0.5, 0.0, 10.0, '1', 'floe drag coefficient C_D (Eq. 7)',
+                                 low_open=False)
+
+
+@dataclass(frozen=True)
+class WaterParams(_Validated):
+    """Sea water and gravity."""
+
+    GROUP = 'water'
+    density: float = _p(1010.0, 0.0, 2000.0, 'kg/m^3', 'density of sea water')
+    gravity: float = _p(9.8, 0.0, 100.0, 'm/s^2', 'gravitational acceleration')
+
+
+@dataclass(frozen=True)
+class SimParams(_Validated):
+    """Numerics and the ram protocol."""
+
+    GROUP = 'sim'
+    dt: float = _p(0.0005, 0.0, 0.01, 's', 'fixed time step')
+    impulse_duration: float = _p(0.0005, 0.0, 0.1, 's',
+                                 'duration that turns an impulse into a peak force')
+    initial_speed: float = _p(5.0, -20.0, 20.0, 'm/s', 'ship speed at the start of a ram',
+                              low_open=False)
+    start_gap: float = _p(7.0, 0.0, 1000.0, 'm',
+                          'horizontal gap between the bow and the ice edge at the start of '
+                          'a ram', low_open=False)
+    ram_time_limit: float = _p(120.0, 0.0, 3600.0, 's', 'a ram longer than this is timed out')
+    ram_end_speed: float = _p(0.05, 0.0, 5.0, 'm/s',
+                              'astern speed of the centre of gravity that ends a ram')
+    ram_end_duration: float = _p(1.0, 0.0, 60.0, 's',
+                                 'time the astern speed must last to end a ram')
+    ice_column_spacing: float = _p(0.05, 0.001, 1.0, 'm',
+                                   'spacing of the ice contact circles on the plate')
+    contact_tolerance: float = _p(0.01, 0.0, 0.5, 'm',
+                                  'radius of a contact circle: gap that still counts as '
+                                  'touching', low_open=False)
+    floe_circle_spacing: float = _p(0.5, 0.01, 5.0, 'm',
+                                    'spacing of the contact circles on a floe outline')
+    plate_window: float = _p(60.0, 1.0, 1000.0, 'm',
+                             'length of plate ahead of the edge whose crushing is tracked')
+    max_floes: float = _p(24, 1, 1000, '1', 'most floes alive at once (oldest retired first)')
+    floe_retire_distance: float = _p(150.0, 1.0, 1.0e4, 'm',
+                                     'floes farther than this from the ship are retired')
+
+
+GROUPS = {'ship': ShipParams, 'ice': IceParams, 'water': WaterParams, 'sim': SimParams}
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """All constants of one simulation: ship, ice, water and numerics."""
+
+    ship: ShipParams = field(default_factory=ShipParams)
+    ice: IceParams = field(default_factory=IceParams)
+    water: WaterParams = field(default_factory=WaterParams)
+    sim: SimParams = field(default_factory=SimParams)
+
+    def __post_init__(self):
+        if self.ice.density >= self.water.density:
+            raise ParameterError(
+                f'ice.density = {self.ice.density:g} must be below water.density = '
+                f'{self.water.density:g} kg/m^3, or the ice does not float')
+
+    def flat(self):
+        """All parameters as ``{'group.field': value}``."""
+        return {f'{g}.{k}': v for g in GROUPS for k, v in asdict(getattr(self, g)).items()}
+
+    def with_values(self, values):
+        """A copy with ``{'group.field': value}`` overrides; unknown names are refused."""
+        groups = {g: {} for g in GROUPS}
+        for name, value in values.items():
+            group, _, key = name.partition('.')
+            if group not in GROUPS or key not in _field_names(GROUPS[group]):
+                raise ParameterError(f'{name}: unknown parameter (known: {", ".join(names())})')
+            groups[group][key] = value
+        return replace(self, **{g: replace(getattr(self, g), **kv)
+                                for g, kv in groups.items() if kv})
+
+
+def _field_names(cls):
+    return [f.name for f in fields(cls)]
+
+
+def names():
+    """Every parameter's dotted name, in declaration order."""
+    return [f'{g}.{k}' for g, cls in GROUPS.items() for k in _field_names(cls)]
+
+
+def limit_of(name):
+    """The :class:`Limit` of a dotted parameter name."""
+    group, _, key = name.partition('.')
+    return {f.name: f.metadata['limit'] for f in fields(GROUPS[group])}[key]

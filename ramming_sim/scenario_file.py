@@ -1,0 +1,70 @@
+"""Read and write the scenario file in the ROS 2 parameter-file form.
+
+``config/shirase_ii.yaml`` is the single scenario file, read by the ``sim``
+node (``--ros-args --params-file``) and by the campaign command alike::
+
+    /**/ramming_sim:
+      ros__parameters:
+        ice:
+          thickness: 4.5
+
+Nested mappings flatten to dotted names exactly as ROS 2 flattens them.
+Keys that are ROS-node settings rather than physics (``publish_rate``, ...)
+are returned separately so that each reader takes what it knows.
+"""
+
+import os
+
+import yaml
+
+from .params import ParameterError, Scenario, names
+
+NODE_NAME = 'ramming_sim'
+DEFAULT_FILE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                            'config', 'shirase_ii.yaml')
+
+
+def _flatten(mapping, prefix=''):
+    flat = {}
+    for key, value in mapping.items():
+        name = f'{prefix}{key}'
+        if isinstance(value, dict):
+            flat.update(_flatten(value, f'{name}.'))
+        else:
+            flat[name] = value
+    return flat
+
+
+def read_parameters(path):
+    """All ``ros__parameters`` of the ``ramming_sim`` node in a file, flattened."""
+    try:
+        with open(path, encoding='utf-8') as stream:
+            document = yaml.safe_load(stream) or {}
+    except (OSError, yaml.YAMLError) as error:
+        raise ParameterError(f'{path}: cannot read the scenario file: {error}') from None
+    for key, section in document.items():
+        if key.strip('/').split('/')[-1] in (NODE_NAME, '**') and isinstance(section, dict):
+            return _flatten(section.get('ros__parameters', {}))
+    raise ParameterError(f'{path}: no "/**/{NODE_NAME}: ros__parameters:" section')
+
+
+def split_parameters(flat):
+    """Separate ``{name: value}`` into physics values and the rest."""
+    physics = set(names())
+    return ({k: v for k, v in flat.items() if k in physics},
+            {k: v for k, v in flat.items() if k not in physics})
+
+
+def load_scenario(path=None, overrides=None, allowed_extra=()):
+    """A :class:`Scenario` from a scenario file plus dotted overrides.
+
+    Keys that are neither physics parameters nor in ``allowed_extra`` are
+    refused, naming the key.
+    """
+    flat = read_parameters(path or DEFAULT_FILE)
+    physics, extra = split_parameters(flat)
+    unknown = sorted(set(extra) - set(allowed_extra))
+    if unknown:
+        raise ParameterError(f'{unknown[0]}: unknown parameter in {path or DEFAULT_FILE}')
+    physics.update(overrides or {})
+    return Scenario().with_values(physics)
