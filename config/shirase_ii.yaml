@@ -11,19 +11,19 @@
       stem_angle_deg: 19.0         # deg from horizontal (Table 1)
       stem_knuckle_height: 3.0     # m above the waterline
       stern_run_length: 15.0       # m
-      displacement: 20.0e6         # kg (Table 1, about 20,000 t)
+      displacement: 2.0e+7         # kg (Table 1, about 20,000 t)
       kg: 8.5                      # m above keel
       pitch_radius_of_gyration: 31.5   # m, 0.25 L
       heave_damping_ratio: 0.1     # fraction of critical
       pitch_damping_ratio: 0.1     # fraction of critical
       resistance_coefficient: 1460.0   # N s^2/m^2 per m breadth: 1250 kN at 10.75 kt
-      bow_loaded_width: 6.0        # m, see docs/model.md
+      bow_loaded_width: 3.0        # m, contact width of the stem at failure, docs/model.md
     ice:
       thickness: 4.0               # m
       density: 916.0               # kg/m^3
-      youngs_modulus: 300.0e6      # Pa (Table 2)
-      flexural_strength: 0.5e6     # Pa (Table 2)
-      compressive_strength: 0.7e6  # Pa (Table 2)
+      youngs_modulus: 3.0e+8      # Pa (Table 2)
+      flexural_strength: 5.0e+5     # Pa (Table 2)
+      compressive_strength: 7.0e+5  # Pa (Table 2)
       friction: 0.1                # (Table 2)
       restitution: 0.7             # (Table 2)
       drag_coefficient: 0.5        # Eq. 7
@@ -47,5 +47,5 @@
       real_time_factor: 1.0        # node only: 0 = as fast as possible
     publish_rate: 100.0            # Hz of simulated time
     publish_clock: true
-    thrust_limit_ahead: 1.6e6      # N, whole ship
-    thrust_limit_astern: 1.2e6     # N, whole ship
+    thrust_limit_ahead: 1.6e+6      # N, whole ship
+    thrust_limit_astern: 1.2e+6     # N, whole ship

@@ -87,7 +87,7 @@ class ShipParams(_Validated):
     resistance_coefficient: float = _p(0.0, 0.0, 1.0e5, 'N s^2/m^2 per m of breadth',
                                        "open-water resistance R = c v|v| (0 = the paper's "
                                        'no-resistance assumption)', low_open=False)
-    bow_loaded_width: float = _p(6.0, 0.1, 100.0, 'm',
+    bow_loaded_width: float = _p(3.0, 0.1, 100.0, 'm',
                                  'width of ice loaded by the bow near the stem; the 2D '
                                  'vertical force per metre times this width is compared '
                                  'with the bearing force P (Eq. 4)')

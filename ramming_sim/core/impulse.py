@@ -65,36 +65,76 @@ def _record_on_ship(m, d, body, sign, jnx, jnz, jtx, jtz, rx, rz):
 
 
 @njit(cache=True)
-def resolve_contacts(m, d):
-    """Apply one normal and one friction impulse per contact of this step, in order."""
+def _lever_arms(d, c):
+    a, b = int(c[0]), int(c[1])
+    rax, raz = c[2] - d.q[a, 0], c[3] - d.q[a, 1]
+    if b == PLATE:
+        return a, b, rax, raz, 0.0, 0.0, 0.0, 0.0
+    return (a, b, rax, raz, c[2] - d.q[b, 0], c[3] - d.q[b, 1], d.inv_mass[b],
+            d.inv_inertia[b])
+
+
+@njit(cache=True)
+def _prepare(m, d):
+    """Target normal speed of each contact: restitution of the approach (Eq. 6).
+
+    Bodies that overlap beyond the slop separate at up to ``separation_speed``,
+    by impulses, so that pushing a floe out of the hull costs the ship momentum.
+    """
     for k in range(d.n_contacts[0]):
         c = d.contacts[k]
-        a, b = int(c[0]), int(c[1])
-        px, pz, nx, nz = c[2], c[3], c[4], c[5]
-        rax, raz = px - d.q[a, 0], pz - d.q[a, 1]
-        rbx = rbz = 0.0
-        inv_mb = inv_ib = 0.0
-        if b != PLATE:
-            rbx, rbz = px - d.q[b, 0], pz - d.q[b, 1]
-            inv_mb, inv_ib = d.inv_mass[b], d.inv_inertia[b]
+        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(d, c)
         vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
-        v_n = vx * nx + vz * nz
-        if v_n >= 0.0:
-            continue
-        j = impulse_magnitude(v_n, m.restitution, d.inv_mass[a], inv_mb, d.inv_inertia[a],
-                              inv_ib, cross(rax, raz, nx, nz), cross(rbx, rbz, nx, nz))
-        _apply(d, a, j * nx, j * nz, rax, raz)
-        _apply(d, b, -j * nx, -j * nz, rbx, rbz)
-        tx, tz = -nz, nx
-        vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
-        v_t = vx * tx + vz * tz
-        kt = (d.inv_mass[a] + inv_mb + d.inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
-              + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
-        jt = min(max(-v_t / kt, -m.friction * j), m.friction * j)
-        _apply(d, a, jt * tx, jt * tz, rax, raz)
-        _apply(d, b, -jt * tx, -jt * tz, rbx, rbz)
-        _record_on_ship(m, d, a, 1.0, j * nx, j * nz, jt * tx, jt * tz, rax, raz)
-        _record_on_ship(m, d, b, -1.0, j * nx, j * nz, jt * tx, jt * tz, rbx, rbz)
+        v_n = vx * c[4] + vz * c[5]
+        bias = min(m.position_correction * max(c[6] - m.penetration_slop, 0.0) / m.dt,
+                   m.separation_speed)
+        c[7] = c[8] = 0.0
+        c[9] = max(-m.restitution * v_n if v_n < 0.0 else 0.0, bias)
+
+
+@njit(cache=True)
+def resolve_contacts(m, d):
+    """Normal impulses (Eq. 6) with Coulomb friction, over all contacts, iterated.
+
+    One pass of sequential impulses cannot stop a floe jammed between the
+    hull and the plate: the ship's impulse sees the floe alone. So the
+    contacts are swept ``impulse_iterations`` times, accumulating each
+    contact's impulse (kept >= 0, friction within f_i times it) towards the
+    target normal speed set by :func:`_prepare`.
+    """
+    _prepare(m, d)
+    for _ in range(m.impulse_iterations):
+        for k in range(d.n_contacts[0]):
+            c = d.contacts[k]
+            a, b, rax, raz, rbx, rbz, inv_mb, inv_ib = _lever_arms(d, c)
+            nx, nz = c[4], c[5]
+            vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
+            v_n = vx * nx + vz * nz
+            j_step = impulse_magnitude(v_n - c[9], 0.0, d.inv_mass[a], inv_mb,
+                                       d.inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
+                                       cross(rbx, rbz, nx, nz))
+            j_total = max(c[7] + j_step, 0.0)
+            j = j_total - c[7]
+            c[7] = j_total
+            _apply(d, a, j * nx, j * nz, rax, raz)
+            _apply(d, b, -j * nx, -j * nz, rbx, rbz)
+            tx, tz = -nz, nx
+            vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
+            kt = (d.inv_mass[a] + inv_mb + d.inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
+                  + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
+            limit = m.friction * c[7]
+            jt_total = min(max(c[8] - (vx * tx + vz * tz) / kt, -limit), limit)
+            jt = jt_total - c[8]
+            c[8] = jt_total
+            _apply(d, a, jt * tx, jt * tz, rax, raz)
+            _apply(d, b, -jt * tx, -jt * tz, rbx, rbz)
+    for k in range(d.n_contacts[0]):
+        c = d.contacts[k]
+        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(d, c)
+        nx, nz, tx, tz = c[4], c[5], -c[5], c[4]
+        jn, jt = c[7], c[8]
+        _record_on_ship(m, d, a, 1.0, jn * nx, jn * nz, jt * tx, jt * tz, rax, raz)
+        _record_on_ship(m, d, b, -1.0, jn * nx, jn * nz, jt * tx, jt * tz, rbx, rbz)
 
 
 @njit(cache=True)
@@ -104,11 +144,14 @@ def correct_positions(m, d):
     Impulses stop approach but cannot undo an overlap (a floe is born inside
     the crushed seat, buoyancy keeps pressing a submerged floe up). A fixed
     fraction of the depth beyond a small slop is removed per step, shared by
-    the inverse masses of two floes; the ship and the plate are not moved.
+    the inverse masses of two floes; the ship and the plate are not moved,
+    and floe-ship overlaps are left to the separation speed of the impulses.
     """
     for k in range(d.n_contacts[0]):
         c = d.contacts[k]
         a, b = int(c[0]), int(c[1])
+        if b == SHIP:
+            continue
         excess = c[6] - m.penetration_slop
         if excess <= 0.0:
             continue

@@ -58,6 +58,8 @@ class Model(NamedTuple):
     contact_tolerance: float
     friction_speed: float       # m/s below which friction is proportional to sliding speed
     position_correction: float  # fraction of penetration removed per step
+    impulse_iterations: int     # passes over the contacts per step (jammed floes)
+    separation_speed: float     # m/s, largest speed used to push overlapping bodies apart
     penetration_slop: float     # m of penetration left uncorrected
 
 
@@ -77,7 +79,7 @@ class Data(NamedTuple):
     plate: np.ndarray       # (5,) edge x, top z, bottom z, thickness, bearing force P (N)
     columns: np.ndarray     # (N,) top z of each ice column ahead of the edge (crushed seat)
     out: np.ndarray         # (N_OUT,) outputs of the last step
-    contacts: np.ndarray    # (C, 7) a, b, px, pz, nx, nz, depth of this step's contacts
+    contacts: np.ndarray    # (C, 10) a, b, px, pz, nx, nz, depth, j_n, j_t, target v_n
     n_contacts: np.ndarray  # (1,) int
 
 
@@ -101,7 +103,8 @@ def build_model(scenario):
         friction=ice.friction, restitution=ice.restitution,
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
         column_spacing=sim.ice_column_spacing, contact_tolerance=sim.contact_tolerance,
-        friction_speed=0.01, position_correction=0.2, penetration_slop=0.005)
+        friction_speed=0.01, position_correction=0.2, impulse_iterations=8,
+        separation_speed=0.2, penetration_slop=0.005)
     return model, hull
 
 
@@ -116,7 +119,7 @@ def new_data(scenario, model):
         circles=np.zeros((n_bodies, MAX_CIRCLES, 2)),
         n_circles=np.zeros(n_bodies, dtype=np.int64), circle_radius=np.zeros(n_bodies),
         plate=np.zeros(5), columns=np.zeros(n_columns), out=np.zeros(N_OUT),
-        contacts=np.zeros((4 * n_bodies * n_bodies, 7)), n_contacts=np.zeros(1, np.int64))
+        contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))
     data.alive[SHIP] = True
     data.inv_mass[SHIP] = 1.0 / model.ship_mass
     data.inv_inertia[SHIP] = 1.0 / model.ship_inertia

@@ -86,10 +86,16 @@ HISTORY_FIELDS = ('t', 'x', 'z', 'pitch', 'speed', 'contact_fx', 'contact_fz',
                   'friction_fx', 'friction_fz', 'floes')
 
 
-def run_ram(sim, thrust, index, previous_arrival, history, time_offset=0.0):
-    """One ram from the start state to its end (see :class:`RamEnd`)."""
+def run_ram(sim, thrust, index, previous_arrival, history, recorder=None):
+    """One ram from the start state to its end (see :class:`RamEnd`).
+
+    ``recorder``, if given, gets ``ram_started(sim, index)`` and then
+    ``sample(sim)`` after every sample: a sink for logs, not a control path.
+    """
     sim.clear_floes()
     sim.place_ship_for_ram()
+    if recorder is not None:
+        recorder.ram_started(sim, index)
     steps = max(int(round(SAMPLE_PERIOD / sim.model.dt)), 1)
     start = sim.time
     end = RamEnd.for_scenario(sim.scenario.sim, start)
@@ -104,7 +110,9 @@ def run_ram(sim, thrust, index, previous_arrival, history, time_offset=0.0):
         max_pitch = max(max_pitch, pose[2])
         if sample.touching and math.isnan(impact):
             impact = vel[0]
-        history.append((time_offset + sim.time, pose[0], pose[1], pose[2],
+        if recorder is not None:
+            recorder.sample(sim)
+        history.append((sim.time, pose[0], pose[1], pose[2],
                         math.hypot(vel[0], vel[1]), sample.contact[0], sample.contact[1],
                         sample.friction[0], sample.friction[1], len(sim.floes())))
         if end.update(sim.time, vel[0], sample.touching):
@@ -115,13 +123,13 @@ def run_ram(sim, thrust, index, previous_arrival, history, time_offset=0.0):
                      duration=sim.time - start, timed_out=end.timed_out, impact_speed=impact)
 
 
-def run_campaign(scenario, thrust, rams):
+def run_campaign(scenario, thrust, rams, recorder=None):
     """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth)."""
     sim = Simulator(scenario)
     campaign = Campaign()
     previous = None
     for index in range(1, rams + 1):
-        result = run_ram(sim, thrust, index, previous, campaign.history)
+        result = run_ram(sim, thrust, index, previous, campaign.history, recorder)
         campaign.rams.append(result)
         previous = result.arrival_point
     return campaign

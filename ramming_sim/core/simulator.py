@@ -202,14 +202,18 @@ class Simulator:
                            vertical_force=float(d.out[OUT_PLATE_VERTICAL]),
                            bearing_force=float(d.plate[4]), crack_x=edge + length,
                            floe_length=length, floe_id=self._next_floe_id)
-        self._spawn_floe(edge + 0.5 * length, 0.5 * (top + bottom), length, top - bottom)
+        self.add_floe(edge + 0.5 * length, 0.5 * (top + bottom), length, top - bottom)
         shift = int(round(length / self.model.column_spacing))
         kept = d.columns[shift:].copy()
         set_plate(d, self._pending_ice, water, edge + length)
         d.columns[:len(kept)] = np.minimum(kept + (d.plate[PLATE_TOP] - top), d.plate[PLATE_TOP])
         return event
 
-    def _spawn_floe(self, x, z, length, thickness):
+    def add_floe(self, x, z, length, thickness, angle=0.0):
+        """A floe at rest at (x, z), rotated by ``angle``; returns its id.
+
+        When every slot is taken the oldest floe is retired first.
+        """
         d = self.data
         free = np.flatnonzero(~d.alive[1:]) + 1
         if len(free) == 0:
@@ -218,7 +222,7 @@ class Simulator:
         b = int(free[0])
         mass = self.scenario.ice.density * length * thickness
         points, radius = floe_circles(length, thickness, self.scenario.sim.floe_circle_spacing)
-        d.q[b] = (x, z, 0.0)
+        d.q[b] = (x, z, angle)
         d.v[b] = 0.0
         d.size[b] = (length, thickness)
         d.inv_mass[b] = 1.0 / mass
@@ -229,6 +233,7 @@ class Simulator:
         d.alive[b] = True
         self._ids[b] = self._next_floe_id
         self._next_floe_id += 1
+        return int(self._ids[b])
 
     def _oldest_floe(self):
         alive = np.flatnonzero(self.data.alive[1:]) + 1

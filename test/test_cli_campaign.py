@@ -1,0 +1,77 @@
+"""``ramming-sim campaign``: the JSON contract, determinism, and refusal of bad input."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+CLI = [sys.executable, '-m', 'ramming_sim.cli.main']
+QUICK = ['campaign', '--thickness', '4.5', '--thrust', '40', '--rams', '2', '--json']
+
+
+def _run(args, **kwargs):
+    return subprocess.run(CLI + args, capture_output=True, text=True, timeout=600,
+                          env={**os.environ, 'PYTHONHASHSEED': 'random'}, **kwargs)
+
+
+def test_campaign_json_has_the_documented_fields():
+    done = _run(QUICK)
+    assert done.returncode == 0, done.stderr
+    result = json.loads(done.stdout)
+    assert set(result) >= {'thickness_m', 'thrust_kN_per_m', 'initial_speed_m_s', 'rams',
+                           'avg_penetration_m', 'avg_max_pitch_deg'}
+    assert result['thickness_m'] == 4.5 and result['thrust_kN_per_m'] == 40.0
+    first, second = result['rams']
+    assert set(first) >= {'index', 'arrival_point_m', 'penetration_m', 'max_pitch_deg',
+                          'floes_broken', 'duration_s'}
+    assert first['penetration_m'] is None
+    assert second['penetration_m'] == pytest.approx(
+        second['arrival_point_m'] - first['arrival_point_m'], abs=1e-3)
+    assert result['avg_penetration_m'] == second['penetration_m']
+    assert first['max_pitch_deg'] > 0  # bow-up positive, as the paper reports it
+
+
+def test_same_input_gives_byte_identical_json_in_two_processes():
+    first, second = _run(QUICK), _run(QUICK)
+    assert first.returncode == second.returncode == 0
+    assert first.stdout == second.stdout
+
+
+def test_history_csv_has_the_time_history(tmp_path):
+    path = tmp_path / 'h.csv'
+    done = _run(['campaign', '--thickness', '5', '--rams', '1', '--history', str(path)])
+    assert done.returncode == 0, done.stderr
+    header, *rows = path.read_text().splitlines()
+    assert header.split(',') == ['t', 'x', 'z', 'pitch', 'speed', 'contact_fx', 'contact_fz',
+                                 'friction_fx', 'friction_fz', 'floes']
+    times = [float(r.split(',')[0]) for r in rows]
+    assert times[1] - times[0] == pytest.approx(0.01)
+    assert 'h = 5 m' in done.stdout
+
+
+@pytest.mark.parametrize('args, field', [
+    (['--thickness', '0'], 'ice.thickness'),
+    (['--thickness', '-1'], 'ice.thickness'),
+    (['--ice-friction', '1.5'], 'ice.friction'),
+    (['--ice-restitution', '-0.1'], 'ice.restitution'),
+    (['--ice-youngs-modulus', '0'], 'ice.youngs_modulus'),
+    (['--sim-dt', '0'], 'sim.dt'),
+    (['--water-density', '-5'], 'water.density'),
+    (['--set', 'ice.colour=3'], 'ice.colour'),
+])
+def test_non_physical_values_are_refused_naming_the_field(args, field):
+    done = _run(['campaign', '--rams', '1'] + args)
+    assert done.returncode == 2
+    assert field in done.stderr
+    assert 'Traceback' not in done.stderr
+    assert done.stdout == ''
+
+
+def test_unknown_yaml_key_is_refused(tmp_path):
+    path = tmp_path / 'bad.yaml'
+    path.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n      thicknes: 3.0\n')
+    done = _run(['campaign', '--config', str(path), '--rams', '1'])
+    assert done.returncode == 2
+    assert 'ice.thicknes' in done.stderr and 'Traceback' not in done.stderr
