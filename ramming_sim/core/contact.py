@@ -99,7 +99,7 @@ def crush_plate(m, d, world_hull):
         out[OUT_PLATE_VERTICAL] += fz + gz
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def hull_distance(cx, cz, world_hull):
     """Signed distance of a point below the hull's lower boundary, and the outward normal."""
     n = world_hull.shape[0]
@@ -115,14 +115,14 @@ def hull_distance(cx, cz, world_hull):
     return (cx - ax) * nx + (cz - az) * nz, nx, nz
 
 
-@njit(cache=True)
-def plate_distance(cx, cz, d, m):
+@njit(cache=True, inline='always')
+def plate_distance(cx, cz, plate, columns, spacing):
     """Signed distance of a point from the plate (crushed seat included), outward normal."""
-    edge, zbot = d.plate[PLATE_EDGE], d.plate[PLATE_BOTTOM]
-    i = int((cx - edge) / m.column_spacing)
-    top = d.plate[PLATE_TOP]
-    if 0 <= i < d.columns.shape[0]:
-        top = d.columns[i]
+    edge, zbot = plate[PLATE_EDGE], plate[PLATE_BOTTOM]
+    i = int((cx - edge) / spacing)
+    top = plate[PLATE_TOP]
+    if 0 <= i < columns.shape[0]:
+        top = columns[i]
     front, below, above = edge - cx, zbot - cz, cz - top
     if front >= below and front >= above:
         return front, -1.0, 0.0
@@ -150,7 +150,7 @@ def _add_contact(d, a, b, sx, sz, snx, snz, weight, deepest):
     d.n_contacts[0] = k + 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _accumulate(acc, depth, wx, wz, nx, nz):
     """Add one penetrating circle to a pair's merged contact, weighted by its depth."""
     acc[0] += depth * wx
@@ -161,11 +161,11 @@ def _accumulate(acc, depth, wx, wz, nx, nz):
     acc[5] = max(acc[5], depth)
 
 
-@njit(cache=True)
-def _floe_circle(d, a, i, c, s):
-    """World position of circle ``i`` of floe ``a`` (cos ``c``, sin ``s`` of its angle)."""
-    lx, lz = d.circles[a, i, 0], d.circles[a, i, 1]
-    return d.q[a, 0] + c * lx - s * lz, d.q[a, 1] + s * lx + c * lz
+@njit(cache=True, inline='always')
+def _floe_circle(q, circles, i, c, s):
+    """World position of circle ``i`` of a floe at ``q`` (cos ``c``, sin ``s`` of its angle)."""
+    lx, lz = circles[i, 0], circles[i, 1]
+    return q[0] + c * lx - s * lz, q[1] + s * lx + c * lz
 
 
 @njit(cache=True)
@@ -176,7 +176,7 @@ def _circles_against_floe(d, a, b, sign, acc):
     hx, hz = 0.5 * d.size[b, 0], 0.5 * d.size[b, 1]
     r = d.circle_radius[a]
     for i in range(d.n_circles[a]):
-        wx, wz = _floe_circle(d, a, i, ca, sa)
+        wx, wz = _floe_circle(d.q[a], d.circles[a], i, ca, sa)
         dx, dz = wx - d.q[b, 0], wz - d.q[b, 1]
         lx, lz = cb * dx + sb * dz, -sb * dx + cb * dz
         dist, nlx, nlz = box_distance(lx, lz, hx, hz)
@@ -186,7 +186,7 @@ def _circles_against_floe(d, a, b, sign, acc):
             _accumulate(acc, depth, wx, wz, nx * sign, nz * sign)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _reach(d, a):
     """Radius of a circle around floe ``a`` that holds all of it (m)."""
     return 0.5 * np.hypot(d.size[a, 0], d.size[a, 1])
@@ -209,7 +209,7 @@ def detect_floe_contacts(m, d, world_hull, hull_box):
                 and za + reach > hull_box[2] and za - reach < hull_box[3]):
             acc[:] = 0.0
             for i in range(d.n_circles[a]):
-                wx, wz = _floe_circle(d, a, i, ca, sa)
+                wx, wz = _floe_circle(d.q[a], d.circles[a], i, ca, sa)
                 dist, nx, nz = hull_distance(wx, wz, world_hull)
                 depth = r - dist
                 if depth > 0.0 and dist > -HULL_DEPTH_LIMIT:
@@ -218,8 +218,8 @@ def detect_floe_contacts(m, d, world_hull, hull_box):
         if xa + reach > d.plate[PLATE_EDGE] and za - reach < d.plate[PLATE_TOP]:
             acc[:] = 0.0
             for i in range(d.n_circles[a]):
-                wx, wz = _floe_circle(d, a, i, ca, sa)
-                dist, nx, nz = plate_distance(wx, wz, d, m)
+                wx, wz = _floe_circle(d.q[a], d.circles[a], i, ca, sa)
+                dist, nx, nz = plate_distance(wx, wz, d.plate, d.columns, m.column_spacing)
                 depth = r - dist
                 if depth > 0.0:
                     _accumulate(acc, depth, wx, wz, nx, nz)

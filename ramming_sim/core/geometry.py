@@ -17,13 +17,13 @@ def to_world(q, local, out):
         out[i, 1] = q[1] + s * local[i, 0] + c * local[i, 1]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def point_velocity(v, rx, rz):
     """Velocity of the body point at offset (rx, rz) from the centre of mass."""
     return v[0] - v[2] * rz, v[1] + v[2] * rx
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def cross(ax, az, bx, bz):
     """Scalar 2D cross product a x b (positive counter-clockwise, i.e. bow-up)."""
     return ax * bz - az * bx
@@ -73,7 +73,7 @@ def immersed_area_centroid(points, n, level):
     return 0.5 * area, sx / (3.0 * area), sz / (3.0 * area)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def box_distance(lx, lz, hx, hz):
     """Signed distance from a local point to a centred box, and the outward normal.
 

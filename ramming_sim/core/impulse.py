@@ -16,7 +16,7 @@ from .model import (
 )
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def impulse_magnitude(v_rel, restitution, inv_mass_a, inv_mass_b, inv_inertia_a,
                       inv_inertia_b, ra_x_n, rb_x_n):
     """j = -(1 + e) v_rel / (1/m_a + 1/m_b + (r_a x n)^2 / I_a + (r_b x n)^2 / I_b), Eq. 6.
@@ -29,67 +29,101 @@ def impulse_magnitude(v_rel, restitution, inv_mass_a, inv_mass_b, inv_inertia_a,
     return -(1.0 + restitution) * v_rel / k
 
 
-@njit(cache=True)
-def _apply(d, body, jx, jz, rx, rz):
+@njit(cache=True, inline='always')
+def _apply(v, inv_mass, inv_inertia, body, jx, jz, rx, rz):
+    """Add an impulse (jx, jz) at lever arm (rx, rz) to a body; the plate (< 0) is fixed."""
     if body < 0:
         return
-    d.v[body, 0] += jx * d.inv_mass[body]
-    d.v[body, 1] += jz * d.inv_mass[body]
-    d.v[body, 2] += cross(rx, rz, jx, jz) * d.inv_inertia[body]
+    v[body, 0] += jx * inv_mass[body]
+    v[body, 1] += jz * inv_mass[body]
+    v[body, 2] += cross(rx, rz, jx, jz) * inv_inertia[body]
 
 
-@njit(cache=True)
-def _relative_velocity(d, a, b, rax, raz, rbx, rbz):
-    vx, vz = point_velocity(d.v[a], rax, raz)
+@njit(cache=True, inline='always')
+def _relative_velocity(v, a, b, rax, raz, rbx, rbz):
+    """Velocity of the contact point on body a relative to the one on body b."""
+    vx, vz = point_velocity(v[a], rax, raz)
     if b >= 0:
-        ux, uz = point_velocity(d.v[b], rbx, rbz)
+        ux, uz = point_velocity(v[b], rbx, rbz)
         vx -= ux
         vz -= uz
     return vx, vz
 
 
-@njit(cache=True)
-def _record_on_ship(m, d, body, sign, jnx, jnz, jtx, jtz, rx, rz):
-    """Impulse on the ship as peak force over ``impulse_duration`` (contact and friction)."""
-    if body != SHIP:
-        return
-    f = sign / m.impulse_duration
-    out = d.out
-    out[OUT_CONTACT_X] += f * jnx
-    out[OUT_CONTACT_Z] += f * jnz
-    out[OUT_CONTACT_M] += f * cross(rx, rz, jnx, jnz)
-    out[OUT_FRICTION_X] += f * jtx
-    out[OUT_FRICTION_Z] += f * jtz
-    out[OUT_FRICTION_M] += f * cross(rx, rz, jtx, jtz)
-    out[OUT_TOUCHING] = 1.0
-
-
-@njit(cache=True)
-def _lever_arms(d, c):
+@njit(cache=True, inline='always')
+def _lever_arms(q, inv_mass, inv_inertia, c):
+    """Bodies, lever arms and the inverse mass and inertia of body b of a contact row."""
     a, b = int(c[0]), int(c[1])
-    rax, raz = c[2] - d.q[a, 0], c[3] - d.q[a, 1]
+    rax, raz = c[2] - q[a, 0], c[3] - q[a, 1]
     if b == PLATE:
         return a, b, rax, raz, 0.0, 0.0, 0.0, 0.0
-    return (a, b, rax, raz, c[2] - d.q[b, 0], c[3] - d.q[b, 1], d.inv_mass[b],
-            d.inv_inertia[b])
+    return a, b, rax, raz, c[2] - q[b, 0], c[3] - q[b, 1], inv_mass[b], inv_inertia[b]
 
 
 @njit(cache=True)
-def _prepare(m, d):
+def _prepare(m, q, v, inv_mass, inv_inertia, contacts, n):
     """Target normal speed of each contact: restitution of the approach (Eq. 6).
 
     Bodies that overlap beyond the slop separate at up to ``separation_speed``,
     by impulses, so that pushing a floe out of the hull costs the ship momentum.
     """
-    for k in range(d.n_contacts[0]):
-        c = d.contacts[k]
-        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(d, c)
-        vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
+    for k in range(n):
+        c = contacts[k]
+        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(q, inv_mass, inv_inertia, c)
+        vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
         v_n = vx * c[4] + vz * c[5]
         bias = min(m.position_correction * max(c[6] - m.penetration_slop, 0.0) / m.dt,
                    m.separation_speed)
         c[7] = c[8] = 0.0
         c[9] = max(-m.restitution * v_n if v_n < 0.0 else 0.0, bias)
+
+
+@njit(cache=True)
+def _sweep(friction, q, v, inv_mass, inv_inertia, contacts, n):
+    """One pass of normal and friction impulses over the contacts (accumulated, clamped)."""
+    for k in range(n):
+        c = contacts[k]
+        a, b, rax, raz, rbx, rbz, inv_mb, inv_ib = _lever_arms(q, inv_mass, inv_inertia, c)
+        nx, nz = c[4], c[5]
+        vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
+        j_step = impulse_magnitude(vx * nx + vz * nz - c[9], 0.0, inv_mass[a], inv_mb,
+                                   inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
+                                   cross(rbx, rbz, nx, nz))
+        j_total = max(c[7] + j_step, 0.0)
+        j = j_total - c[7]
+        c[7] = j_total
+        _apply(v, inv_mass, inv_inertia, a, j * nx, j * nz, rax, raz)
+        _apply(v, inv_mass, inv_inertia, b, -j * nx, -j * nz, rbx, rbz)
+        tx, tz = -nz, nx
+        vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
+        kt = (inv_mass[a] + inv_mb + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
+              + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
+        limit = friction * c[7]
+        jt_total = min(max(c[8] - (vx * tx + vz * tz) / kt, -limit), limit)
+        jt = jt_total - c[8]
+        c[8] = jt_total
+        _apply(v, inv_mass, inv_inertia, a, jt * tx, jt * tz, rax, raz)
+        _apply(v, inv_mass, inv_inertia, b, -jt * tx, -jt * tz, rbx, rbz)
+
+
+@njit(cache=True)
+def _record_on_ship(impulse_duration, q, contacts, n, out):
+    """Impulses on the ship as peak forces over ``impulse_duration`` (contact and friction)."""
+    for k in range(n):
+        c = contacts[k]
+        if int(c[1]) != SHIP:
+            continue
+        rx, rz = c[2] - q[SHIP, 0], c[3] - q[SHIP, 1]
+        f = -1.0 / impulse_duration
+        jnx, jnz = f * c[7] * c[4], f * c[7] * c[5]
+        jtx, jtz = -f * c[8] * c[5], f * c[8] * c[4]
+        out[OUT_CONTACT_X] += jnx
+        out[OUT_CONTACT_Z] += jnz
+        out[OUT_CONTACT_M] += cross(rx, rz, jnx, jnz)
+        out[OUT_FRICTION_X] += jtx
+        out[OUT_FRICTION_Z] += jtz
+        out[OUT_FRICTION_M] += cross(rx, rz, jtx, jtz)
+        out[OUT_TOUCHING] = 1.0
 
 
 @njit(cache=True)
@@ -102,39 +136,11 @@ def resolve_contacts(m, d):
     contact's impulse (kept >= 0, friction within f_i times it) towards the
     target normal speed set by :func:`_prepare`.
     """
-    _prepare(m, d)
+    n = d.n_contacts[0]
+    _prepare(m, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, n)
     for _ in range(m.impulse_iterations):
-        for k in range(d.n_contacts[0]):
-            c = d.contacts[k]
-            a, b, rax, raz, rbx, rbz, inv_mb, inv_ib = _lever_arms(d, c)
-            nx, nz = c[4], c[5]
-            vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
-            v_n = vx * nx + vz * nz
-            j_step = impulse_magnitude(v_n - c[9], 0.0, d.inv_mass[a], inv_mb,
-                                       d.inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
-                                       cross(rbx, rbz, nx, nz))
-            j_total = max(c[7] + j_step, 0.0)
-            j = j_total - c[7]
-            c[7] = j_total
-            _apply(d, a, j * nx, j * nz, rax, raz)
-            _apply(d, b, -j * nx, -j * nz, rbx, rbz)
-            tx, tz = -nz, nx
-            vx, vz = _relative_velocity(d, a, b, rax, raz, rbx, rbz)
-            kt = (d.inv_mass[a] + inv_mb + d.inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
-                  + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
-            limit = m.friction * c[7]
-            jt_total = min(max(c[8] - (vx * tx + vz * tz) / kt, -limit), limit)
-            jt = jt_total - c[8]
-            c[8] = jt_total
-            _apply(d, a, jt * tx, jt * tz, rax, raz)
-            _apply(d, b, -jt * tx, -jt * tz, rbx, rbz)
-    for k in range(d.n_contacts[0]):
-        c = d.contacts[k]
-        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(d, c)
-        nx, nz, tx, tz = c[4], c[5], -c[5], c[4]
-        jn, jt = c[7], c[8]
-        _record_on_ship(m, d, a, 1.0, jn * nx, jn * nz, jt * tx, jt * tz, rax, raz)
-        _record_on_ship(m, d, b, -1.0, jn * nx, jn * nz, jt * tx, jt * tz, rbx, rbz)
+        _sweep(m.friction, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, n)
+    _record_on_ship(m.impulse_duration, d.q, d.contacts, n, d.out)
 
 
 @njit(cache=True)

@@ -38,10 +38,13 @@ def _contacts(m, d, world_hull, hull_box, forces):
     crush_plate(m, d, world_hull)
     for k in range(3):
         forces[SHIP, k] += d.out[k] + d.out[3 + k]
-    hull_box[0] = world_hull[:, 0].min()
-    hull_box[1] = world_hull[:, 0].max()
-    hull_box[2] = world_hull[:, 1].min()
-    hull_box[3] = world_hull[:, 1].max()
+    hull_box[0] = hull_box[2] = np.inf
+    hull_box[1] = hull_box[3] = -np.inf
+    for i in range(world_hull.shape[0]):
+        hull_box[0] = min(hull_box[0], world_hull[i, 0])
+        hull_box[1] = max(hull_box[1], world_hull[i, 0])
+        hull_box[2] = min(hull_box[2], world_hull[i, 1])
+        hull_box[3] = max(hull_box[3], world_hull[i, 1])
     detect_floe_contacts(m, d, world_hull, hull_box)
 
 
