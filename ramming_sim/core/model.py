@@ -60,6 +60,8 @@ class Model(NamedTuple):
     position_correction: float  # fraction of penetration removed per step
     impulse_iterations: int     # passes over the contacts per step (jammed floes)
     separation_speed: float     # m/s, largest speed used to push overlapping bodies apart
+    floe_circle_spacing: float  # m
+    retire_distance: float      # m from the ship beyond which floes are retired
     penetration_slop: float     # m of penetration left uncorrected
 
 
@@ -76,14 +78,21 @@ class Data(NamedTuple):
     circles: np.ndarray     # (B, MAX_CIRCLES, 2) floe contact circles, body frame
     n_circles: np.ndarray   # (B,) int
     circle_radius: np.ndarray  # (B,) m
-    plate: np.ndarray       # (5,) edge x, top z, bottom z, thickness, bearing force P (N)
+    floe_id: np.ndarray     # (B,) int, stable id of the floe in each slot
+    next_id: np.ndarray     # (1,) int, id of the next floe born
+    plate: np.ndarray       # (6,) edge x, top z, bottom z, thickness, P (N), breaking length
+    next_plate: np.ndarray  # (6,) the same for ice not yet reached (after the next crack)
     columns: np.ndarray     # (N,) top z of each ice column ahead of the edge (crushed seat)
+    events: np.ndarray      # (E, 6) breaks: time, F_z, P, crack x, floe length, floe id
+    n_events: np.ndarray    # (1,) int
     out: np.ndarray         # (N_OUT,) outputs of the last step
     contacts: np.ndarray    # (C, 10) a, b, px, pz, nx, nz, depth, j_n, j_t, target v_n
     n_contacts: np.ndarray  # (1,) int
 
 
-PLATE_EDGE, PLATE_TOP, PLATE_BOTTOM, PLATE_THICKNESS, PLATE_BEARING = range(5)
+PLATE_EDGE, PLATE_TOP, PLATE_BOTTOM, PLATE_THICKNESS, PLATE_BEARING, PLATE_BREAKING = range(6)
+#: most break events held between two calls of the compiled loop
+MAX_EVENTS = 16
 
 
 def build_model(scenario):
@@ -104,7 +113,8 @@ def build_model(scenario):
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
         column_spacing=sim.ice_column_spacing, contact_tolerance=sim.contact_tolerance,
         friction_speed=0.01, position_correction=0.2, impulse_iterations=8,
-        separation_speed=0.2, penetration_slop=0.005)
+        separation_speed=0.2, penetration_slop=0.005,
+        floe_circle_spacing=sim.floe_circle_spacing, retire_distance=sim.floe_retire_distance)
     return model, hull
 
 
@@ -118,23 +128,23 @@ def new_data(scenario, model):
         size=np.zeros((n_bodies, 2)), alive=np.zeros(n_bodies, dtype=np.bool_),
         circles=np.zeros((n_bodies, MAX_CIRCLES, 2)),
         n_circles=np.zeros(n_bodies, dtype=np.int64), circle_radius=np.zeros(n_bodies),
-        plate=np.zeros(5), columns=np.zeros(n_columns), out=np.zeros(N_OUT),
+        floe_id=np.zeros(n_bodies, dtype=np.int64), next_id=np.ones(1, dtype=np.int64),
+        plate=np.zeros(6), next_plate=np.zeros(6), columns=np.zeros(n_columns),
+        events=np.zeros((MAX_EVENTS, 6)), n_events=np.zeros(1, dtype=np.int64),
+        out=np.zeros(N_OUT),
         contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))
     data.alive[SHIP] = True
     data.inv_mass[SHIP] = 1.0 / model.ship_mass
     data.inv_inertia[SHIP] = 1.0 / model.ship_inertia
-    set_plate(data, scenario.ice, scenario.water, 0.0)
+    data.plate[:] = plate_row(scenario.ice, scenario.water, 0.0)
+    data.next_plate[:] = data.plate
+    data.columns[:] = data.plate[PLATE_TOP]
     return data
 
 
-def set_plate(data, ice, water, edge_x):
-    """An intact plate of the given ice with its vertical edge at ``edge_x``."""
+def plate_row(ice, water, edge_x):
+    """The ``plate`` row of an intact plate of the given ice with its edge at ``edge_x``."""
     top = freeboard(ice.thickness, ice.density, water.density)
-    data.plate[:] = (edge_x, top, top - ice.thickness, ice.thickness,
-                     bearing_force(ice.flexural_strength, ice.thickness))
-    data.columns[:] = top
-
-
-def plate_breaking_length(ice, water):
-    """Breaking length of the plate (Eq. 5) for the given ice (m)."""
-    return breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity)
+    return (edge_x, top, top - ice.thickness, ice.thickness,
+            bearing_force(ice.flexural_strength, ice.thickness),
+            breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity))

@@ -114,7 +114,7 @@ def run_ram(sim, thrust, index, previous_arrival, history, recorder=None):
             recorder.sample(sim)
         history.append((sim.time, pose[0], pose[1], pose[2],
                         math.hypot(vel[0], vel[1]), sample.contact[0], sample.contact[1],
-                        sample.friction[0], sample.friction[1], len(sim.floes())))
+                        sample.friction[0], sample.friction[1], sim.floe_count))
         if end.update(sim.time, vel[0], sample.touching):
             break
     penetration = None if previous_arrival is None else arrival - previous_arrival

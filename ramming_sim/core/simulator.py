@@ -7,13 +7,13 @@ edge, then carries on; it returns what happened as events instead of calling
 back. Thrust is per metre of breadth (N/m) here, as in the paper.
 """
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 import math
 
 import numpy as np
 
+from .births import retire, retire_far_floes, spawn_floe
 from .model import (
-    MAX_CIRCLES,
     N_OUT,
     OUT_CONTACT_M,
     OUT_CONTACT_X,
@@ -32,10 +32,9 @@ from .model import (
     SHIP,
     build_model,
     new_data,
-    plate_breaking_length,
-    set_plate,
+    plate_row,
 )
-from .step import BROKE, UNSTABLE, run_steps
+from .step import UNSTABLE, run_steps
 
 
 class NumericalInstabilityError(RuntimeError):
@@ -80,29 +79,6 @@ class Sample:
     thrust: float           # N/m applied
 
 
-def floe_circles(length, thickness, spacing):
-    """Contact circles on the outline of a floe (body frame) and their radius.
-
-    Circle centres lie on the rectangle inset by the radius, so the circles
-    just fill the outline; there are at most MAX_CIRCLES.
-    """
-    perimeter = 2.0 * (length + thickness)
-    spacing = max(spacing, perimeter / (MAX_CIRCLES - 8))
-    radius = min(0.5 * spacing, 0.25 * min(length, thickness))
-    hx, hz = 0.5 * length - radius, 0.5 * thickness - radius
-    nx = max(int(math.ceil(2 * hx / spacing)), 1)
-    nz = max(int(math.ceil(2 * hz / spacing)), 1)
-    xs = np.linspace(-hx, hx, nx + 1)
-    zs = np.linspace(-hz, hz, nz + 1)
-    points = np.concatenate([
-        np.column_stack([xs, np.full_like(xs, -hz)]),
-        np.column_stack([np.full(nz - 1, hx), zs[1:-1]]),
-        np.column_stack([xs[::-1], np.full_like(xs, hz)]),
-        np.column_stack([np.full(nz - 1, -hx), zs[-2:0:-1]]),
-    ])
-    return points, radius
-
-
 class Simulator:
     """A ship, a plate and its floes, stepped at a fixed dt."""
 
@@ -110,9 +86,6 @@ class Simulator:
         self.scenario = scenario
         self.model, self.hull = build_model(scenario)
         self.data = new_data(scenario, self.model)
-        self._ids = np.zeros(len(self.data.alive), dtype=np.int64)
-        self._pending_ice = scenario.ice
-        self._next_floe_id = 1
         self._mean = np.zeros(N_OUT)
         self._peak = np.zeros(1)
         self.sample = self._make_sample(np.zeros(N_OUT))
@@ -136,19 +109,22 @@ class Simulator:
 
     def clear_floes(self):
         """Retire every floe (the paper clears the floes of one ram before the next)."""
-        self.data.alive[1:] = False
-        self.data.inv_mass[1:] = 0.0
-        self.data.inv_inertia[1:] = 0.0
+        for b in range(1, len(self.data.alive)):
+            retire(self.data, b)
 
     def reset(self):
-        """A fresh plate with its edge at x = 0 and the ship at its ram start state."""
+        """A fresh plate with its edge at x = 0 and the ship at its ram start state.
+
+        Floe ids keep counting, so that a viewer never sees an id reused.
+        """
+        next_id = int(self.data.next_id[0])
         self.data = new_data(self.scenario, self.model)
-        self._pending_ice = self.scenario.ice
+        self.data.next_id[0] = next_id
         self.place_ship_for_ram()
 
     def set_ice(self, ice):
         """Ice parameters for ice not yet reached: they apply from the next crack on."""
-        self._pending_ice = ice
+        self.data.next_plate[:] = plate_row(ice, self.scenario.water, 0.0)
 
     def _hull_x_at_height(self, z):
         """Body-frame x of the foremost lower-boundary point at world height ``z``, level ship."""
@@ -173,15 +149,22 @@ class Simulator:
             total += self._mean * steps
             taken += steps
             left -= steps
+            events += self._drain_events()
             if reason == UNSTABLE:
                 raise NumericalInstabilityError(
                     f'numerical instability at t = {self.time:.4f} s: ship state '
                     f'{self.data.q[SHIP].tolist()}; no results are reported')
-            if reason == BROKE:
-                events.append(self._break())
-        self._retire_floes()
+        retire_far_floes(self.model, self.data)
         self.sample = self._make_sample(total / max(taken, 1))
         return events
+
+    def _drain_events(self):
+        d = self.data
+        rows = d.events[:d.n_events[0]]
+        d.n_events[0] = 0
+        return [BreakEvent(time=float(t), vertical_force=float(f), bearing_force=float(p),
+                           crack_x=float(x), floe_length=float(length), floe_id=int(i))
+                for t, f, p, x, length, i in rows]
 
     def _make_sample(self, mean):
         return Sample(contact=mean[[OUT_CONTACT_X, OUT_CONTACT_Z, OUT_CONTACT_M]].copy(),
@@ -190,67 +173,14 @@ class Simulator:
                       crush_length=float(mean[OUT_CRUSH_LENGTH]),
                       touching=bool(mean[OUT_TOUCHING] > 0.0), thrust=float(mean[OUT_THRUST]))
 
-    # --- births and retirements ---------------------------------------------------------
-    def _break(self):
-        """The plate within the breaking length becomes a floe; a new vertical edge."""
-        d = self.data
-        ice, water = self.scenario.ice, self.scenario.water
-        ice_here = replace(ice, thickness=float(d.plate[PLATE_THICKNESS]))
-        length = plate_breaking_length(ice_here, water)
-        edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
-        event = BreakEvent(time=self.time,
-                           vertical_force=float(d.out[OUT_PLATE_VERTICAL]),
-                           bearing_force=float(d.plate[4]), crack_x=edge + length,
-                           floe_length=length, floe_id=self._next_floe_id)
-        self.add_floe(edge + 0.5 * length, 0.5 * (top + bottom), length, top - bottom)
-        shift = int(round(length / self.model.column_spacing))
-        kept = d.columns[shift:].copy()
-        set_plate(d, self._pending_ice, water, edge + length)
-        d.columns[:len(kept)] = np.minimum(kept + (d.plate[PLATE_TOP] - top), d.plate[PLATE_TOP])
-        return event
-
+    # --- floes ------------------------------------------------------------------------
     def add_floe(self, x, z, length, thickness, angle=0.0):
         """A floe at rest at (x, z), rotated by ``angle``; returns its id.
 
         When every slot is taken the oldest floe is retired first.
         """
-        d = self.data
-        free = np.flatnonzero(~d.alive[1:]) + 1
-        if len(free) == 0:
-            self._retire(self._oldest_floe())
-            free = np.flatnonzero(~d.alive[1:]) + 1
-        b = int(free[0])
-        mass = self.scenario.ice.density * length * thickness
-        points, radius = floe_circles(length, thickness, self.scenario.sim.floe_circle_spacing)
-        d.q[b] = (x, z, angle)
-        d.v[b] = 0.0
-        d.size[b] = (length, thickness)
-        d.inv_mass[b] = 1.0 / mass
-        d.inv_inertia[b] = 12.0 / (mass * (length ** 2 + thickness ** 2))
-        d.circles[b, :len(points)] = points
-        d.n_circles[b] = len(points)
-        d.circle_radius[b] = radius
-        d.alive[b] = True
-        self._ids[b] = self._next_floe_id
-        self._next_floe_id += 1
-        return int(self._ids[b])
-
-    def _oldest_floe(self):
-        alive = np.flatnonzero(self.data.alive[1:]) + 1
-        return int(alive[np.argmin(self._ids[alive])])
-
-    def _retire(self, b):
-        self.data.alive[b] = False
-        self.data.inv_mass[b] = 0.0
-        self.data.inv_inertia[b] = 0.0
-
-    def _retire_floes(self):
-        """Floes farther than ``floe_retire_distance`` from the ship leave the region."""
-        d = self.data
-        limit = self.scenario.sim.floe_retire_distance
-        for b in np.flatnonzero(d.alive[1:]) + 1:
-            if (abs(d.q[b, 0] - d.q[SHIP, 0]) > limit or abs(d.q[b, 1]) > limit):
-                self._retire(int(b))
+        return int(spawn_floe(self.model, self.data, float(x), float(z), float(length),
+                              float(thickness), float(angle)))
 
     # --- observation --------------------------------------------------------------------
     @property
@@ -298,12 +228,17 @@ class Simulator:
         top = d.columns[i] if i < len(d.columns) else d.plate[PLATE_TOP]
         return float(max(top - d.plate[PLATE_BOTTOM], 0.0))
 
+    @property
+    def floe_count(self):
+        """Number of live floes."""
+        return int(np.count_nonzero(self.data.alive[1:]))
+
     def floes(self):
         """Live floes, oldest first."""
         d = self.data
         alive = np.flatnonzero(d.alive[1:]) + 1
-        alive = alive[np.argsort(self._ids[alive])]
-        return [Floe(int(self._ids[b]), *(float(v) for v in d.q[b]), float(d.size[b, 0]),
+        alive = alive[np.argsort(d.floe_id[alive])]
+        return [Floe(int(d.floe_id[b]), *(float(v) for v in d.q[b]), float(d.size[b, 0]),
                      float(d.size[b, 1]), float(d.v[b, 0]), float(d.v[b, 1])) for b in alive]
 
     def hull_outline_world(self):

@@ -1,20 +1,21 @@
-"""The compiled step: forces, contacts, impulses, integration, failure.
+"""The compiled step: forces, contacts, impulses, integration, failure, births.
 
-Births and retirements of floes change array shapes' meaning (which slots are
-alive) and are rare, so the Python :class:`~ramming_sim.core.simulator.Simulator`
-does them between calls, when :func:`run_steps` stops on a break.
+:func:`run_steps` runs many steps in one call; breaks come back as rows of
+``Data.events`` (the Python :class:`~ramming_sim.core.simulator.Simulator`
+turns them into :class:`~ramming_sim.core.simulator.BreakEvent`).
 """
 
 from numba import njit
 import numpy as np
 
+from .births import break_plate
 from .contact import crush_plate, detect_floe_contacts
 from .hydro import floe_forces, ship_forces
 from .impulse import correct_positions, resolve_contacts
-from .model import OUT_PLATE_VERTICAL, OUT_THRUST, PLATE_BEARING, SHIP
+from .model import MAX_EVENTS, OUT_PLATE_VERTICAL, OUT_THRUST, PLATE_BEARING, SHIP
 
 #: :func:`run_steps` stop reasons
-DONE, BROKE, UNSTABLE = 0, 1, 2
+DONE, EVENTS_FULL, UNSTABLE = 0, 1, 2
 #: |pitch| beyond this leaves the hull model (lower boundary no longer single-valued)
 MAX_PITCH = 0.3
 
@@ -78,18 +79,23 @@ def _failure(m, d):
 
 @njit(cache=True)
 def step(m, d, thrust, world_hull, hull_box, forces, corners):
-    """One time step; True when the plate fails in bending."""
+    """One time step: the stages in their fixed order, births included.
+
+    Retirements (:func:`~ramming_sim.core.births.retire_far_floes`) run once
+    per :meth:`~ramming_sim.core.simulator.Simulator.advance`, not per step.
+    """
     _forces(m, d, thrust, world_hull, forces, corners)
     _contacts(m, d, world_hull, hull_box, forces)
     _impulses(m, d, forces)
     _integrate(m, d)
     d.out[OUT_THRUST] = thrust
-    return _failure(m, d)
+    if _failure(m, d):
+        break_plate(m, d)
 
 
 @njit(cache=True)
 def run_steps(m, d, thrust, n_steps, mean, bow, peak):
-    """Advance up to ``n_steps``; stop early on a break or on numerical failure.
+    """Advance up to ``n_steps``; stop early on numerical failure or a full event buffer.
 
     ``mean`` receives the mean of the step outputs over the steps taken
     (impulses count as peak forces over ``impulse_duration``); ``bow`` is
@@ -102,7 +108,7 @@ def run_steps(m, d, thrust, n_steps, mean, bow, peak):
     corners = np.zeros((4, 2))
     mean[:] = 0.0
     for k in range(n_steps):
-        broke = step(m, d, thrust, world_hull, hull_box, forces, corners)
+        step(m, d, thrust, world_hull, hull_box, forces, corners)
         mean += d.out
         q = d.q[SHIP]
         x_bow = q[0] + np.cos(q[2]) * bow[0] - np.sin(q[2]) * bow[1]
@@ -110,8 +116,8 @@ def run_steps(m, d, thrust, n_steps, mean, bow, peak):
         if not (np.isfinite(q[0]) and np.isfinite(q[1]) and abs(q[2]) < MAX_PITCH):
             mean /= k + 1
             return k + 1, UNSTABLE
-        if broke:
+        if d.n_events[0] == MAX_EVENTS:
             mean /= k + 1
-            return k + 1, BROKE
+            return k + 1, EVENTS_FULL
     mean /= max(n_steps, 1)
     return n_steps, DONE

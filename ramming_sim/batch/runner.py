@@ -1,0 +1,97 @@
+"""Run cases: in this process, on a local process pool, or on a Dask cluster.
+
+Every path calls the same top-level :func:`run_case` on each case (so it
+pickles to a worker) and returns the results sorted by case index: the
+table does not depend on where or in which order the cases ran.
+
+The local pool starts its workers from a ``forkserver``: a clean
+single-threaded process, so nothing of the parent's threads or locks is
+forked, which has preloaded :mod:`.warm` (the compiled kernels, from numba's
+on-disk cache), so a worker is ready as soon as it is forked.
+"""
+
+from concurrent.futures import ProcessPoolExecutor, as_completed
+import multiprocessing
+
+from ..cli.campaign import summary
+from ..core import NumericalInstabilityError
+from ..core.ram import run_campaign
+from .cases import BatchInputError
+from .progress import ProgressBar
+
+#: seconds to wait for a Dask scheduler before giving up
+CONNECT_TIMEOUT = 10
+
+
+def run_case(case):
+    """One campaign -> its summary dict, plus the case index, its values and any error.
+
+    A numerically unstable case is a result (its ``error`` says why), not an
+    exception, so one bad case does not lose the others of a sweep.
+    """
+    row = {'case': case.index, 'values': dict(case.values), 'error': None}
+    try:
+        campaign = run_campaign(case.scenario, case.thrust_kn * 1e3, case.rams)
+    except NumericalInstabilityError as error:
+        row.update(thickness_m=case.scenario.ice.thickness, thrust_kN_per_m=case.thrust_kn,
+                   initial_speed_m_s=case.scenario.sim.initial_speed, rams=[],
+                   avg_penetration_m=None, avg_max_pitch_deg=None, error=str(error))
+        return row
+    row.update(summary(case.scenario, case.thrust_kn, campaign))
+    return row
+
+
+def _in_process(cases):
+    for case in cases:
+        yield run_case(case)
+
+
+def _local_pool(cases, jobs):
+    context = multiprocessing.get_context('forkserver')
+    context.set_forkserver_preload([f'{__package__}.warm'])
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+        futures = [pool.submit(run_case, case) for case in cases]
+        try:
+            for future in as_completed(futures):
+                yield future.result()
+        finally:
+            for future in futures:
+                future.cancel()
+
+
+def _dask(cases, address):
+    from distributed import Client
+    from distributed import as_completed as dask_completed
+
+    try:
+        client = Client(address, timeout=CONNECT_TIMEOUT)
+    except (OSError, ValueError) as error:
+        raise BatchInputError(f'--scheduler {address}: cannot connect ({error})') from None
+    with client:
+        futures = client.map(run_case, cases, pure=False)
+        for future in dask_completed(futures):
+            yield future.result()
+
+
+def run_cases(cases, jobs=1, scheduler=None, progress=True):
+    """Results of ``cases`` sorted by index; ``scheduler`` is a Dask address or None.
+
+    Without a scheduler, ``jobs`` > 1 runs the cases on that many local
+    processes and ``jobs`` == 1 runs them here. ``progress`` draws a
+    :class:`ProgressBar` on stderr.
+    """
+    if scheduler is not None:
+        results = _dask(cases, scheduler)
+    elif jobs > 1 and len(cases) > 1:
+        results = _local_pool(cases, min(jobs, len(cases)))
+    else:
+        results = _in_process(cases)
+    bar = ProgressBar(len(cases)) if progress else None
+    rows = []
+    for row in results:
+        rows.append(row)
+        if bar is not None:
+            bar.advance()
+    if bar is not None:
+        bar.close()
+    return sorted(rows, key=lambda row: row['case'])

@@ -1,0 +1,141 @@
+"""``ramming-sim sweep``: campaigns over thickness and thrust, or a Monte Carlo, in parallel.
+
+``--thickness 3.0:5.0:0.5 --thrust 35,35,40,40,45`` pairs the lists
+element-wise (ranges include both ends, a single value applies to every
+case); ``--vary NAME=normal:MEAN,SD --samples N --seed S`` draws the cases
+instead. Cases run on ``--jobs`` local processes or, with ``--scheduler
+tcp://HOST:PORT``, on a Dask cluster; the table is the same either way.
+Each case is a campaign as ``ramming-sim campaign`` runs it (same scenario
+rules, open-water resistance 0 unless ``--resistance``).
+"""
+
+import json
+import sys
+
+from ..batch.cases import BatchInputError, grid_cases, parse_values, scenario_with
+from ..batch.montecarlo import parse_vary, sample_cases
+from ..batch.runner import run_cases
+from ..batch.table import monte_carlo_spread, write_table
+from .campaign import campaign_scenario
+from .scenario_args import add_scenario_arguments
+
+PROG = 'ramming-sim sweep'
+
+
+def add_arguments(parser):
+    parser.add_argument('--thickness', dest='thickness_values', metavar='VALUES',
+                        help='ice thickness h [m]: A:B:STEP (both ends included) or a,b,c')
+    parser.add_argument('--thrust', dest='thrust_values', metavar='VALUES', default='40',
+                        help='thrust [kN per m of breadth], range or list (default 40)')
+    parser.add_argument('--initial-speed', type=float, help='speed at ram start [m/s]')
+    parser.add_argument('--rams', type=int, default=5, help='rams per campaign (default 5)')
+    parser.add_argument('--resistance', action='store_true',
+                        help='keep the open-water resistance of the scenario file')
+    parser.add_argument('--jobs', type=int, help='local worker processes (default 1)')
+    parser.add_argument('--scheduler', metavar='ADDRESS',
+                        help='run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786')
+    parser.add_argument('--vary', metavar='NAME=DIST:A,B', action='append', default=[],
+                        help='Monte Carlo: NAME=normal:MEAN,SD or NAME=uniform:LO,HI '
+                             '(repeatable; out-of-range draws are drawn again)')
+    parser.add_argument('--samples', type=int, help='Monte Carlo samples (with --vary)')
+    parser.add_argument('--seed', type=int, default=0, help='Monte Carlo seed (default 0)')
+    parser.add_argument('--out', metavar='PREFIX', help='write PREFIX.json and PREFIX.csv')
+    parser.add_argument('--json', action='store_true', help='print the JSON table')
+    parser.add_argument('--no-progress', action='store_true', help='no progress bar on stderr')
+    # the per-case thickness is an override on top of the campaign's base scenario
+    parser.set_defaults(thickness=None)
+    add_scenario_arguments(parser)
+
+
+def _check(args):
+    if args.rams < 1:
+        raise BatchInputError('--rams must be at least 1')
+    if args.jobs is not None and args.jobs < 1:
+        raise BatchInputError('--jobs must be at least 1')
+    if args.jobs is not None and args.scheduler is not None:
+        raise BatchInputError('--jobs: the Dask cluster of --scheduler decides the workers')
+    if args.vary and args.samples is None:
+        raise BatchInputError('--vary needs --samples N')
+    if args.samples is not None and not args.vary:
+        raise BatchInputError('--samples needs at least one --vary')
+    if args.samples is not None and args.samples < 1:
+        raise BatchInputError('--samples must be at least 1')
+
+
+def _single(flag, values):
+    if values is not None and len(values) != 1:
+        raise BatchInputError(f'{flag}: a Monte Carlo (--vary) takes a single value')
+    return None if values is None else values[0]
+
+
+def build_cases(args):
+    """The cases of a command line and the Monte Carlo description (None for a grid)."""
+    _check(args)
+    base = campaign_scenario(args)
+    thickness = (None if args.thickness_values is None
+                 else parse_values('--thickness', args.thickness_values))
+    thrust = parse_values('--thrust', args.thrust_values)
+    if not args.vary:
+        return grid_cases(base, thickness, thrust, args.rams), None
+    distributions = [parse_vary(text) for text in args.vary]
+    h = _single('--thickness', thickness)
+    if h is not None:
+        base = scenario_with(base, '--thickness', {'ice.thickness': h})
+    cases = sample_cases(base, distributions, args.samples, args.seed,
+                         _single('--thrust', thrust), args.rams)
+    monte_carlo = {'seed': args.seed, 'samples': args.samples,
+                   'vary': [f'{d.name}={d.kind}:{d.a:g},{d.b:g}' for d in distributions]}
+    return cases, monte_carlo
+
+
+def _number(value, spec):
+    return '-' if value is None else format(value, spec)
+
+
+def print_table(document, stream=None):
+    """The table as text: one line per case, then the Monte Carlo spread if any."""
+    stream = sys.stdout if stream is None else stream
+    rows = document['cases']
+    varied = sorted({name for row in rows for name in row['values']} - {'ice.thickness'})
+    print(f"{'case':>5} {'h [m]':>7} {'thrust':>7} "
+          + ''.join(f'{name:>24}' for name in varied)
+          + f" {'avg pen. [m]':>13} {'avg pitch [deg]':>16}", file=stream)
+    for row in rows:
+        note = f"  {row['error']}" if row['error'] else ''
+        print(f"{row['case']:>5} {row['thickness_m']:>7g} {row['thrust_kN_per_m']:>7g} "
+              + ''.join(f"{row['values'][name]:>24.6g}" for name in varied)
+              + f" {_number(row['avg_penetration_m'], '.2f'):>13}"
+              f" {_number(row['avg_max_pitch_deg'], '.2f'):>16}{note}", file=stream)
+    if 'monte_carlo' in document:
+        for key, stats in document['monte_carlo']['spread'].items():
+            if stats['n'] == 0:
+                print(f'{key}: no values (penetration needs --rams 2 or more)', file=stream)
+                continue
+            print(f"{key}: mean {stats['mean']:.3f}, sd {stats['sd']:.3f}, "
+                  f"p5 {stats['p5']:.3f}, p50 {stats['p50']:.3f}, p95 {stats['p95']:.3f} "
+                  f"(n = {stats['n']})", file=stream)
+
+
+def run(args):
+    try:
+        cases, monte_carlo = build_cases(args)
+        rows = run_cases(cases, jobs=args.jobs or 1, scheduler=args.scheduler,
+                         progress=not args.no_progress)
+    except BatchInputError as error:
+        print(f'{PROG}: {error}', file=sys.stderr)
+        return 2
+    document = {'rams': args.rams, 'cases': rows}
+    if monte_carlo is not None:
+        document['monte_carlo'] = {**monte_carlo, 'spread': monte_carlo_spread(rows)}
+    if args.out:
+        for path in write_table(args.out, document, args.rams):
+            print(f'{PROG}: wrote {path}', file=sys.stderr)
+    if args.json:
+        print(json.dumps(document))
+    else:
+        print_table(document)
+    failed = sum(row['error'] is not None for row in rows)
+    if failed:
+        print(f'{PROG}: {failed} of {len(rows)} cases were numerically unstable', file=sys.stderr)
+        return 3
+    return 0
