@@ -58,8 +58,14 @@ def crush_plate(m, d, world_hull):
     first = int((world_hull[0, 0] - edge) / s)
     i0 = max(first, 0)
     i1 = min(int((world_hull[n_lower - 1, 0] - edge) / s) + 1, cols.shape[0])
+    # no column top is above the intact plate's; a rising hull segment above this
+    # ceiling stays clear of the ice up to its end, so its columns are skipped
+    ceiling = d.plate[PLATE_TOP] + m.contact_tolerance + 1e-6
     j = 0
+    skip_to = i0
     for i in range(i0, i1):
+        if i < skip_to:
+            continue
         x = edge + (i + 0.5) * s
         while j < n_lower - 2 and world_hull[j + 1, 0] < x:
             j += 1
@@ -68,6 +74,9 @@ def crush_plate(m, d, world_hull):
         if tx <= 0.0 or x < ax or x > ax + tx:
             continue
         z_hull = az + (x - ax) * tz / tx
+        if z_hull > ceiling and tz >= 0.0:
+            skip_to = int((ax + tx - edge) / s - 0.5)
+            continue
         top = cols[i]
         if top <= zbot or z_hull - top > m.contact_tolerance:
             continue

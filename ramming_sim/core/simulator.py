@@ -12,7 +12,8 @@ import math
 
 import numpy as np
 
-from .births import retire, retire_far_floes, spawn_floe
+from .births import retire, spawn_floe
+from .compiled import entry_point
 from .model import (
     N_OUT,
     OUT_CONTACT_M,
@@ -86,6 +87,7 @@ class Simulator:
         self.scenario = scenario
         self.model, self.hull = build_model(scenario)
         self.data = new_data(scenario, self.model)
+        self._run_steps = None
         self._mean = np.zeros(N_OUT)
         self._peak = np.zeros(1)
         self.sample = self._make_sample(np.zeros(N_OUT))
@@ -144,8 +146,11 @@ class Simulator:
         total = np.zeros(N_OUT)
         taken = 0
         while left > 0:
-            steps, reason = run_steps(self.model, self.data, float(thrust), left,
-                                      self._mean, self.hull.stem_waterline, self._peak)
+            args = (self.model, self.data, float(thrust), left, self._mean,
+                    self.hull.stem_waterline, self._peak)
+            if self._run_steps is None:
+                self._run_steps = entry_point(run_steps, args)
+            steps, reason = self._run_steps(*args)
             total += self._mean * steps
             taken += steps
             left -= steps
@@ -154,7 +159,6 @@ class Simulator:
                 raise NumericalInstabilityError(
                     f'numerical instability at t = {self.time:.4f} s: ship state '
                     f'{self.data.q[SHIP].tolist()}; no results are reported')
-        retire_far_floes(self.model, self.data)
         self.sample = self._make_sample(total / max(taken, 1))
         return events
 

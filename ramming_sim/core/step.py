@@ -8,7 +8,7 @@ turns them into :class:`~ramming_sim.core.simulator.BreakEvent`).
 from numba import njit
 import numpy as np
 
-from .births import break_plate
+from .births import break_plate, retire_far_floes
 from .contact import crush_plate, detect_floe_contacts
 from .hydro import floe_forces, ship_forces
 from .impulse import correct_positions, resolve_contacts
@@ -82,7 +82,7 @@ def step(m, d, thrust, world_hull, hull_box, forces, corners):
     """One time step: the stages in their fixed order, births included.
 
     Retirements (:func:`~ramming_sim.core.births.retire_far_floes`) run once
-    per :meth:`~ramming_sim.core.simulator.Simulator.advance`, not per step.
+    per call of :func:`run_steps`, not per step.
     """
     _forces(m, d, thrust, world_hull, forces, corners)
     _contacts(m, d, world_hull, hull_box, forces)
@@ -118,6 +118,8 @@ def run_steps(m, d, thrust, n_steps, mean, bow, peak):
             return k + 1, UNSTABLE
         if d.n_events[0] == MAX_EVENTS:
             mean /= k + 1
+            retire_far_floes(m, d)
             return k + 1, EVENTS_FULL
     mean /= max(n_steps, 1)
+    retire_far_floes(m, d)
     return n_steps, DONE
