@@ -69,3 +69,11 @@ def test_instability_stops_the_run_with_a_clear_error():
     sim.data.v[0, 0] = math.nan
     with pytest.raises(NumericalInstabilityError, match='no results'):
         sim.advance(10, 40e3)
+
+
+def test_a_body_gaining_energy_from_nowhere_stops_the_run():
+    sim = Simulator(Scenario())
+    sim.add_floe(sim.bow_x + 60.0, -1.0, 10.0, 3.0)
+    sim.data.v[1, 1] = 80.0
+    with pytest.raises(NumericalInstabilityError):
+        sim.advance(10, 40e3)

@@ -18,6 +18,21 @@ from .model import MAX_EVENTS, OUT_PLATE_VERTICAL, OUT_THRUST, PLATE_BEARING, SH
 DONE, EVENTS_FULL, UNSTABLE = 0, 1, 2
 #: |pitch| beyond this leaves the hull model (lower boundary no longer single-valued)
 MAX_PITCH = 0.3
+#: no body of this model moves faster than this (m/s); a faster one gained energy from
+#: nowhere, which only a numerical instability does
+MAX_SPEED = 50.0
+
+
+@njit(cache=True)
+def _unstable(d):
+    """True when the state is not a physical one: NaN, runaway pitch or runaway speed."""
+    q = d.q[SHIP]
+    if not (np.isfinite(q[0]) and np.isfinite(q[1]) and abs(q[2]) < MAX_PITCH):
+        return True
+    for b in range(d.q.shape[0]):
+        if d.alive[b] and not (abs(d.v[b, 0]) < MAX_SPEED and abs(d.v[b, 1]) < MAX_SPEED):
+            return True
+    return False
 
 
 @njit(cache=True)
@@ -113,7 +128,7 @@ def run_steps(m, d, thrust, n_steps, mean, bow, peak):
         q = d.q[SHIP]
         x_bow = q[0] + np.cos(q[2]) * bow[0] - np.sin(q[2]) * bow[1]
         peak[0] = max(peak[0], x_bow)
-        if not (np.isfinite(q[0]) and np.isfinite(q[1]) and abs(q[2]) < MAX_PITCH):
+        if _unstable(d):
             mean /= k + 1
             return k + 1, UNSTABLE
         if d.n_events[0] == MAX_EVENTS:
