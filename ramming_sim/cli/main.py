@@ -7,7 +7,6 @@ exit with code 2 and a one-line reason, never a traceback.
 
 import argparse
 import importlib
-import importlib.util
 import sys
 
 from ..params import ParameterError
@@ -23,8 +22,7 @@ COMMANDS = {
 
 
 def _module(name):
-    full = f'{__package__}.{name}'
-    return importlib.import_module(full) if importlib.util.find_spec(full) else None
+    return importlib.import_module(f'{__package__}.{name}')
 
 
 def build_parser():
@@ -32,9 +30,7 @@ def build_parser():
     subparsers = parser.add_subparsers(dest='command', metavar='COMMAND')
     for name, help_text in COMMANDS.items():
         sub = subparsers.add_parser(name, help=help_text, description=help_text)
-        module = _module(name)
-        if module is not None:
-            module.add_arguments(sub)
+        _module(name).add_arguments(sub)
     return parser
 
 
@@ -44,12 +40,8 @@ def main(argv=None):
     if args.command is None:
         parser.print_help()
         return 0
-    module = _module(args.command)
-    if module is None:
-        print(f'ramming-sim {args.command}: not implemented yet', file=sys.stderr)
-        return 1
     try:
-        return module.run(args)
+        return _module(args.command).run(args)
     except ParameterError as error:
         print(f'ramming-sim {args.command}: {error}', file=sys.stderr)
         return 2

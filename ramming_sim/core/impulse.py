@@ -137,6 +137,8 @@ def resolve_contacts(m, d):
     target normal speed set by :func:`_prepare`.
     """
     n = d.n_contacts[0]
+    if n == 0:
+        return
     _prepare(m, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, n)
     for _ in range(m.impulse_iterations):
         _sweep(m.friction, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, n)

@@ -24,7 +24,6 @@ from .model import (
     OUT_FRICTION_X,
     OUT_FRICTION_Z,
     OUT_PLATE_VERTICAL,
-    OUT_THRUST,
     OUT_TOUCHING,
     PLATE_BOTTOM,
     PLATE_EDGE,
@@ -70,14 +69,14 @@ class Floe:
 
 @dataclass(frozen=True)
 class Sample:
-    """Outputs averaged over the steps of one :meth:`Simulator.advance` call."""
+    """Outputs averaged over the steps of one :meth:`Simulator.advance` call, and its thrust."""
 
     contact: np.ndarray     # (3,) force x, z (N/m) and pitch moment (N m/m), bow-up positive
     friction: np.ndarray    # (3,)
     plate_vertical: float   # N/m
     crush_length: float     # m (A_c per m of breadth)
     touching: bool
-    thrust: float           # N/m applied
+    thrust: float           # N/m applied (the argument of the call, exactly)
 
 
 class Simulator:
@@ -90,7 +89,7 @@ class Simulator:
         self._run_steps = None
         self._mean = np.zeros(N_OUT)
         self._peak = np.zeros(1)
-        self.sample = self._make_sample(np.zeros(N_OUT))
+        self.sample = self._make_sample(np.zeros(N_OUT), 0.0)
         self.place_ship_for_ram()
 
     # --- state set-up -------------------------------------------------------------------
@@ -159,7 +158,7 @@ class Simulator:
                 raise NumericalInstabilityError(
                     f'numerical instability at t = {self.time:.4f} s: ship state '
                     f'{self.data.q[SHIP].tolist()}; no results are reported')
-        self.sample = self._make_sample(total / max(taken, 1))
+        self.sample = self._make_sample(total / max(taken, 1), float(thrust))
         return events
 
     def _drain_events(self):
@@ -170,12 +169,12 @@ class Simulator:
                            crack_x=float(x), floe_length=float(length), floe_id=int(i))
                 for t, f, p, x, length, i in rows]
 
-    def _make_sample(self, mean):
+    def _make_sample(self, mean, thrust):
         return Sample(contact=mean[[OUT_CONTACT_X, OUT_CONTACT_Z, OUT_CONTACT_M]].copy(),
                       friction=mean[[OUT_FRICTION_X, OUT_FRICTION_Z, OUT_FRICTION_M]].copy(),
                       plate_vertical=float(mean[OUT_PLATE_VERTICAL]),
                       crush_length=float(mean[OUT_CRUSH_LENGTH]),
-                      touching=bool(mean[OUT_TOUCHING] > 0.0), thrust=float(mean[OUT_THRUST]))
+                      touching=bool(mean[OUT_TOUCHING] > 0.0), thrust=thrust)
 
     # --- floes ------------------------------------------------------------------------
     def add_floe(self, x, z, length, thickness, angle=0.0):

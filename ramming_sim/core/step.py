@@ -12,7 +12,7 @@ from .births import break_plate, retire_far_floes
 from .contact import crush_plate, detect_floe_contacts
 from .hydro import floe_forces, ship_forces
 from .impulse import correct_positions, resolve_contacts
-from .model import MAX_EVENTS, OUT_PLATE_VERTICAL, OUT_THRUST, PLATE_BEARING, SHIP
+from .model import MAX_EVENTS, OUT_PLATE_VERTICAL, PLATE_BEARING, SHIP
 
 #: :func:`run_steps` stop reasons
 DONE, EVENTS_FULL, UNSTABLE = 0, 1, 2
@@ -103,7 +103,6 @@ def step(m, d, thrust, world_hull, hull_box, forces, corners):
     _contacts(m, d, world_hull, hull_box, forces)
     _impulses(m, d, forces)
     _integrate(m, d)
-    d.out[OUT_THRUST] = thrust
     if _failure(m, d):
         break_plate(m, d)
 

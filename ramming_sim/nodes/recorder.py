@@ -1,15 +1,269 @@
-"""ROS 2 node recording simulation topics to an MCAP bag.
+"""ROS 2 node ``recorder``: the sim's and the autopilot's topics into a rosbag2 MCAP bag.
 
-Placeholder until the real node lands: parses arguments so --help works, then exits 1.
+Run as ``recorder --ros-args -p output:=run``: writes ``run/run_0.mcap`` and
+``run/metadata.yaml`` as ``ros2 bag record -s mcap`` does (see
+:mod:`ramming_sim.logs.bag_writer`) and refuses an existing ``run/`` unless
+``-p overwrite:=true``. Parameters:
+
+- ``output`` (string): bag directory; ``overwrite`` (bool, false);
+- ``topics`` (string array): topics to record; default the sim's topic table,
+  ``/thrust_cmd`` and ``/autopilot/phase``. Types of other names are taken
+  from the graph when they appear;
+- ``queue_depth`` (int, 1000): subscription depth, seconds of 100 Hz topics, so
+  nothing is dropped while a chunk is compressed;
+- ``chunk_size`` (int, bytes), ``compression`` (zstd, lz4 or none).
+
+Messages are received serialized and written as they are. Log time is
+simulated time: the header stamp for stamped types (``/clock`` its own
+time); for the others, the simulated time when they were published
+(:mod:`ramming_sim.logs.publication_time`: the sim's ``odom`` is always
+subscribed as the time base, recorded or not). The scenario record (every
+parameter, hull geometry) comes from the parameter service of the node
+publishing ``odom``. SIGINT and SIGTERM finalise the bag (exit 0); a bad
+parameter or an existing bag exits 2 with a one-line reason.
 """
 
 import argparse
+import struct
 import sys
+import time
+
+from ..control.supervision import StopRequest
+from ..logs.publication_time import PublicationTime
+from ..ros_env import ensure_ament_prefix
+from .sim import split_ros_args
+
+NODE_NAME = 'recorder'
+EXIT_BAD_INPUT = 2
+SPIN_TIMEOUT = 0.05         # s wall
+GRAPH_PERIOD = 0.5          # s wall, how often topics of unknown type are looked up
+SCENARIO_TIMEOUT = 10.0     # s wall from the first odom publisher to its answer
+DRAIN_TIME = 0.3            # s wall, spent on queued messages after the stop signal
+TIME_BASE = '/odom'
+AUTOPILOT_TOPICS = (('/thrust_cmd', 'std_msgs/msg/Float64', False),
+                    ('/autopilot/phase', 'std_msgs/msg/String', True))   # transient local
+_STAMP_FIRST = ('std_msgs/Header', 'builtin_interfaces/Time')
+
+
+def known_topics():
+    """{absolute name: (type name, transient local)} of the sim's and autopilot's topics."""
+    from ..logs.offline import absolute
+    from ..logs.schemas import type_name_of
+    from ..ros.topics import topic_table
+    known = {absolute(t.name): (type_name_of(t.type), t.qos.transient_local)
+             for t in topic_table()}
+    known.update({name: (type_name, latched) for name, type_name, latched in AUTOPILOT_TOPICS})
+    return known
+
+
+def stamp_of(data):
+    """Stamp (ns) of CDR ``data`` whose first field is a Time (alone or in a Header)."""
+    endian = '<' if data[1] == 1 else '>'
+    sec, nanosec = struct.unpack_from(endian + 'iI', data, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+class RecorderNode:
+    """Subscriptions, their bag channels and the scenario record of one recording."""
+
+    def __init__(self, node, writer, topics, depth):
+        from ..logs.schemas import first_field_type
+        self.node, self.writer, self.depth = node, writer, depth
+        self._first_field = first_field_type
+        self.known = known_topics()
+        self.pending = [t for t in topics if t not in self.known]
+        self.subscriptions = {}
+        self.registered = set()     # topics with a channel in the bag
+        self.count = 0
+        self.scenario_done = False
+        self._client = None
+        self._scenario_future = None
+        self._scenario_deadline = None  # set once a node publishes odom
+        self._names = None
+        self.times = PublicationTime()
+        self.recorded = set(topics)
+        for topic in topics:
+            if topic in self.known:
+                self._subscribe(topic, *self.known[topic])
+        # the time base of unstamped messages: the sim's odom, recorded or not
+        self.time_base = next((t for t in topics if t.endswith(TIME_BASE)), TIME_BASE)
+        if self.time_base not in self.subscriptions and self.time_base in self.known:
+            self._subscribe(self.time_base, *self.known[self.time_base])
+
+    def _subscribe(self, topic, type_name, latched):
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+        from ..logs.schemas import message_class
+        qos = QoSProfile(depth=self.depth, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL if latched
+                         else DurabilityPolicy.VOLATILE)
+        stamped = self._first_field(type_name) in _STAMP_FIRST
+        self.subscriptions[topic] = self.node.create_subscription(
+            message_class(type_name), topic,
+            lambda data, info: self._received(topic, type_name, stamped, data, info), qos,
+            raw=True)
+
+    def _received(self, topic, type_name, stamped, data, info):
+        wall = time.monotonic_ns()
+        source = info['source_timestamp']
+        if topic == self.time_base:
+            released = self.times.time_base(source, stamp_of(data), wall)
+        elif stamped:
+            released = []
+        else:
+            released = self.times.unstamped(source, (topic, type_name, data), wall)
+        if stamped and topic in self.recorded:
+            self._write(topic, type_name, data, stamp_of(data))
+        self._write_released(released)
+
+    def _write(self, topic, type_name, data, log_time):
+        if topic not in self.registered:
+            self.registered.add(topic)
+            offered = [i.qos_profile for i in self.node.get_publishers_info_by_topic(topic)]
+            self.writer.add_topic(topic, type_name, offered)
+        self.writer.write(topic, log_time, data)
+        self.count += 1
+
+    def _write_released(self, released):
+        for (topic, type_name, data), log_time in released:
+            self._write(topic, type_name, data, log_time)
+
+    def release_held(self, final=False):
+        """Write unstamped messages held too long (or, when ``final``, all of them)."""
+        self._write_released(self.times.flush() if final
+                             else self.times.expire(time.monotonic_ns()))
+
+    def poll_graph(self):
+        """Subscribe to wanted topics of unknown type once a publisher shows their type."""
+        types = dict(self.node.get_topic_names_and_types())
+        for topic in list(self.pending):
+            if topic in types and '/msg/' in types[topic][0]:
+                self._subscribe(topic, types[topic][0], False)
+                self.pending.remove(topic)
+
+    def poll_scenario(self):
+        """Ask the node publishing odom for its parameters; write the scenario record once."""
+        if self.scenario_done:
+            return
+        if self._scenario_future is None:
+            self._request_scenario()
+        elif self._scenario_future.done():
+            self._write_scenario(self._scenario_future.result())
+        if (not self.scenario_done and self._scenario_deadline is not None
+                and time.monotonic() > self._scenario_deadline):
+            self.node.get_logger().warning('the sim did not answer for its parameters: the '
+                                           'bag has no scenario record (the report assumes '
+                                           'the default hull)')
+            self.scenario_done = True
+
+    def _request_scenario(self):
+        from rcl_interfaces.srv import GetParameters
+
+        from ..params import names
+        if self._client is None:
+            odom = next((t for t in self.subscriptions if t.endswith('/odom')), None)
+            publishers = self.node.get_publishers_info_by_topic(odom) if odom else []
+            if not publishers:
+                return
+            ns = publishers[0].node_namespace.rstrip('/')
+            self._client = self.node.create_client(
+                GetParameters, f'{ns}/{publishers[0].node_name}/get_parameters')
+            self._scenario_deadline = time.monotonic() + SCENARIO_TIMEOUT
+        if self._client.service_is_ready():
+            self._names = names()
+            self._scenario_future = self._client.call_async(
+                GetParameters.Request(names=self._names))
+
+    def _write_scenario(self, response):
+        from rclpy.parameter import parameter_value_to_python
+
+        from ..logs.scene import SCENARIO_RECORD, scenario_record
+        from ..params import ParameterError, Scenario
+        values = {n: parameter_value_to_python(v) for n, v in zip(self._names, response.values)}
+        try:
+            scenario = Scenario().with_values({n: v for n, v in values.items()
+                                               if isinstance(v, (int, float))})
+        except ParameterError as error:
+            self.node.get_logger().warning(f'scenario of the sim refused ({error}): no record')
+        else:
+            self.writer.add_metadata(SCENARIO_RECORD, scenario_record(scenario))
+        self.scenario_done = True
+
+
+def _parser():
+    return argparse.ArgumentParser(
+        prog=NODE_NAME, description=__doc__.split('\n')[0],
+        epilog='ROS arguments follow --ros-args, e.g. --ros-args -p output:=run '
+               '-p overwrite:=true (docs/logs.md)')
+
+
+def _fail(reason):
+    print(f'{NODE_NAME}: {reason}', file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
+def record(node, stop):
+    """Create the bag and record until SIGINT or SIGTERM; the exit code."""
+    from rclpy.executors import SingleThreadedExecutor
+
+    from ..logs.bag_writer import CHUNK_SIZE, BagExistsError, BagWriter
+    node.declare_parameter('output', '')
+    node.declare_parameter('overwrite', False)
+    node.declare_parameter('topics', sorted(known_topics()))
+    node.declare_parameter('queue_depth', 1000)
+    node.declare_parameter('chunk_size', CHUNK_SIZE)
+    node.declare_parameter('compression', 'zstd')
+    value = {n: node.get_parameter(n).value for n in (
+        'output', 'overwrite', 'topics', 'queue_depth', 'chunk_size', 'compression')}
+    if not value['output']:
+        return _fail('no output bag: pass --ros-args -p output:=DIR')
+    if value['compression'] not in ('zstd', 'lz4', 'none'):
+        return _fail(f'compression = {value["compression"]!r}: expected zstd, lz4 or none')
+    try:
+        writer = BagWriter(value['output'], overwrite=value['overwrite'],
+                           chunk_size=value['chunk_size'], compression=value['compression'])
+    except BagExistsError as error:
+        return _fail(f'{error} (-p overwrite:=true replaces a bag)')
+    except OSError as error:
+        return _fail(error)
+    recorder = RecorderNode(node, writer, list(value['topics']), value['queue_depth'])
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    node.get_logger().info(f'recording {len(value["topics"])} topics to {writer.path}')
+    next_graph = 0.0
+    try:
+        while not stop.requested:
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
+            if time.monotonic() >= next_graph:
+                recorder.poll_graph()
+                recorder.poll_scenario()
+                recorder.release_held()
+                next_graph = time.monotonic() + GRAPH_PERIOD
+        deadline = time.monotonic() + DRAIN_TIME    # take what is already queued
+        while time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
+    finally:
+        recorder.release_held(final=True)
+        writer.close()
+    node.get_logger().info(f'{stop.signal_name}: wrote {recorder.count} messages to '
+                           f'{writer.path}')
+    return 0
 
 
 def main(argv=None):
-    """Parse arguments (tolerating --ros-args ...) and report that the node is missing."""
-    parser = argparse.ArgumentParser(prog='recorder', description=__doc__.split('\n')[0])
-    parser.parse_known_args(argv)
-    print('recorder: not implemented yet', file=sys.stderr)
-    return 1
+    """Entry point of ``ros2 run ramming_sim recorder``: --help needs no ROS."""
+    argv = sys.argv[1:] if argv is None else argv
+    _parser().parse_args(split_ros_args(argv)[0])
+    ensure_ament_prefix()
+    import rclpy
+    from rclpy.signals import SignalHandlerOptions
+    rclpy.init(args=[NODE_NAME, *argv], signal_handler_options=SignalHandlerOptions.NO)
+    stop = StopRequest().install()
+    node = None
+    try:
+        node = rclpy.create_node(NODE_NAME)
+        return record(node, stop)
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()

@@ -48,6 +48,7 @@ class SimNode(Node):
         Simulator(scenario).advance(1, 0.0)     # load the compiled core before the clock runs
         self.pending = scenario
         self.command = 0.0          # N, last valid command after clamping
+        self.applied = 0.0          # N, whole ship, the thrust of the last advance
         self.clamped = 0
         self.rejected = 0
         self.paused = False
@@ -108,8 +109,9 @@ class SimNode(Node):
         target = self.schedule.next_due(self.steps)
         n = target - self.steps
         start = time.perf_counter()
+        self.applied = self._applied_thrust()
         try:
-            self.sim.advance(n, self._applied_thrust() / self.sim.scenario.ship.breadth)
+            self.sim.advance(n, self.applied / self.sim.scenario.ship.breadth)
         except NumericalInstabilityError as error:
             self.fault = str(error)
             self.get_logger().error(f'{error}; stepping stops until ~/reset')
@@ -125,8 +127,12 @@ class SimNode(Node):
         for topic in topics:
             if topic.name == '/clock' and not self.values['publish_clock']:
                 continue
-            msg = (self._diagnostics(ns) if topic.name == 'diagnostics'
-                   else messages.build(topic.name, self.sim, ns))
+            if topic.name == 'diagnostics':
+                msg = self._diagnostics(ns)
+            elif topic.name == 'thrust':    # the command as applied, not (N/m) * breadth
+                msg = Float64(data=self.applied)
+            else:
+                msg = messages.build(topic.name, self.sim, ns)
             self.publishers_by_topic[topic.name].publish(msg)
 
     def _diagnostics(self, ns):

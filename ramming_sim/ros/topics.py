@@ -55,6 +55,10 @@ class Qos:
 
 DEFAULT_QOS = Qos()
 CLOCK_QOS = Qos(depth=1)
+#: the ship-state topics keep 1 s of 100 Hz history: a reliable subscriber (the
+#: recorder) that stalls for a few wall milliseconds while the sim publishes a burst
+#: of periods gets the samples lost in transport resent instead of overwritten
+STATE_QOS = Qos(depth=100)
 
 
 @dataclass(frozen=True)
@@ -72,12 +76,12 @@ def topic_table(publish_rate=100.0):
     """All topics of the ``sim`` node; ``publish_rate`` (Hz) is that of the ship state."""
     return (
         Topic('/clock', Clock, publish_rate, CLOCK_QOS),
-        Topic('odom', Odometry, publish_rate),
-        Topic('pitch', Float64, publish_rate),
-        Topic('ice_force', WrenchStamped, publish_rate),
-        Topic('ice_force/contact', WrenchStamped, publish_rate),
-        Topic('ice_force/friction', WrenchStamped, publish_rate),
-        Topic('thrust', Float64, publish_rate),
+        Topic('odom', Odometry, publish_rate, STATE_QOS),
+        Topic('pitch', Float64, publish_rate, STATE_QOS),
+        Topic('ice_force', WrenchStamped, publish_rate, STATE_QOS),
+        Topic('ice_force/contact', WrenchStamped, publish_rate, STATE_QOS),
+        Topic('ice_force/friction', WrenchStamped, publish_rate, STATE_QOS),
+        Topic('thrust', Float64, publish_rate, STATE_QOS),
         Topic('ice_thickness', Float64, ICE_THICKNESS_RATE),
         Topic('floes', MarkerArray, FLOES_RATE),
         Topic('diagnostics', DiagnosticArray, DIAGNOSTICS_RATE, live_only=True),

@@ -1,0 +1,328 @@
+"""``ramming-sim demo``: the main job, sim + autopilot + recorder, then the report.
+
+Starts the three executables as separate processes (each in a process group
+of its own, output in ``runs/<timestamp>/<name>.log``) on a private
+``ROS_DOMAIN_ID`` (unless one is set) with localhost-only discovery. The sim
+starts held (real-time factor 1e-9) at rest, ``sim.start_gap`` before the
+edge; once the autopilot and the recorder are subscribed, the demo sets the
+real-time factor, so the bag holds the run from its first step. The autopilot
+backs off, rams ``--rams`` times and exits; then the recorder is stopped
+(SIGINT: it finalises the bag), then the sim, and the monitoring CSV, the
+table and the PNG figures are written next to the bag. On Ctrl-C, on a
+timeout or when a process fails, every process it started is killed (its
+whole process group) before it returns.
+"""
+
+from contextlib import redirect_stdout
+from dataclasses import dataclass
+import io
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+import time
+
+from ..control.autopilot import AutopilotSettings, RamSummary
+from ..ros_env import ensure_ament_prefix
+
+#: the defaults: impact speed about 5 m/s in 4 m ice; 3 rams in about 2.5 min of wall time
+THICKNESS = 4.0         # m
+RAMS = 3
+REAL_TIME_FACTOR = 5.0
+BACKING_DISTANCE = AutopilotSettings().backing_distance   # m
+TIMEOUT = 300.0         # s wall for the rams
+#: real-time factor the sim starts with: held until the others listen
+HOLD_FACTOR = 1e-9
+READY_TIMEOUT = 60.0    # s wall for each process to start and discover the others
+#: wall seconds between the graph showing a subscription and its endpoints being matched
+SETTLE_TIME = 0.5
+#: wall seconds the held sim leaves the recorder to write what it has queued
+DRAIN_TIME = 2.0
+STOP_TIMEOUT = 30.0     # s wall for a process to exit after SIGINT
+POLL_PERIOD = 0.2       # s wall
+PROGRESS = 'progress: '
+
+
+class DemoError(RuntimeError):
+    """The demo cannot go on; the message says why."""
+
+
+def add_arguments(parser):
+    parser.add_argument('--thickness', type=float, default=THICKNESS,
+                        help=f'ice thickness [m] (default {THICKNESS:g})')
+    parser.add_argument('--rams', type=int, default=RAMS, help=f'rams (default {RAMS})')
+    parser.add_argument('--real-time-factor', type=float, default=REAL_TIME_FACTOR,
+                        help='simulated seconds per wall second, 0 = as fast as possible '
+                             f'(default {REAL_TIME_FACTOR:g})')
+    parser.add_argument('--backing-distance', type=float, default=BACKING_DISTANCE,
+                        help=f'autopilot backing distance [m] (default {BACKING_DISTANCE:g})')
+    parser.add_argument('--runs', default='runs', metavar='DIR',
+                        help='parent of the run directory runs/<timestamp> (default runs)')
+    parser.add_argument('--timeout', type=float, default=TIMEOUT,
+                        help=f'wall seconds allowed for the rams (default {TIMEOUT:g})')
+
+
+def demo_environment():
+    """Set up this process's environment, which the children inherit; return it.
+
+    The ament prefix, a private domain unless ROS_DOMAIN_ID is set, localhost-only
+    discovery, unbuffered output.
+    """
+    ensure_ament_prefix()
+    os.environ.setdefault('ROS_DOMAIN_ID', str(os.getpid() % 100 + 1))
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    os.environ['PYTHONUNBUFFERED'] = '1'
+    return dict(os.environ)
+
+
+@dataclass
+class Child:
+    """One started executable: its process (leader of its own group) and log file."""
+
+    name: str
+    process: subprocess.Popen
+    log: Path
+
+
+class Processes:
+    """The executables the demo started; each in a new session, so a group kill reaches all."""
+
+    def __init__(self, run_dir, env):
+        self.run_dir = run_dir
+        self.env = env
+        self.children = {}
+
+    def start(self, name, ros_args):
+        log = self.run_dir / f'{name}.log'
+        with open(log, 'w', encoding='utf-8') as out:
+            process = subprocess.Popen([str(Path(sys.prefix, 'bin', name)), '--ros-args',
+                                        *ros_args], env=self.env, stdout=out,
+                                       stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                       start_new_session=True)
+        self.children[name] = Child(name, process, log)
+        print(f'started {name} (pid {process.pid}), log {log}', flush=True)
+        return self.children[name]
+
+    def check_running(self, names):
+        for name in names:
+            code = self.children[name].process.poll()
+            if code is not None:
+                raise DemoError(f'{name} exited with code {code}; see '
+                                f'{self.children[name].log}')
+
+    def stop(self, name, timeout=STOP_TIMEOUT):
+        """SIGINT to the group, wait; SIGKILL the group if it does not exit. The exit code."""
+        process = self.children[name].process
+        _signal_group(process, signal.SIGINT)
+        try:
+            process.wait(timeout)
+        except subprocess.TimeoutExpired:
+            print(f'{name} did not stop within {timeout:g} s: killed', file=sys.stderr)
+        _signal_group(process, signal.SIGKILL)
+        return process.wait()
+
+    def kill_all(self):
+        """SIGINT every group still alive, then SIGKILL after a grace period; reap all."""
+        alive = [c.process for c in self.children.values() if c.process.poll() is None]
+        for process in alive:
+            _signal_group(process, signal.SIGINT)
+        end = time.monotonic() + 5.0
+        for process in alive:
+            try:
+                process.wait(max(end - time.monotonic(), 0.01))
+            except subprocess.TimeoutExpired:
+                pass
+        for child in self.children.values():
+            _signal_group(child.process, signal.SIGKILL)
+            child.process.wait()
+
+
+def _signal_group(process, number):
+    """Signal the process group led by ``process``; a group already gone is fine."""
+    try:
+        os.killpg(process.pid, number)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+class Graph:
+    """The demo's own short-lived ROS node: watches the graph, sets the sim's real-time factor."""
+
+    def __init__(self):
+        from rcl_interfaces.srv import SetParameters
+        import rclpy
+        from rclpy.context import Context
+        from rclpy.executors import SingleThreadedExecutor
+
+        self.context = Context()
+        rclpy.init(context=self.context, args=[])
+        self.node = rclpy.create_node('ramming_demo', context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.client = self.node.create_client(SetParameters, '/ramming_sim/set_parameters')
+
+    def close(self):
+        import rclpy
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.shutdown(context=self.context)
+
+    def wait(self, what, ready, processes, timeout=READY_TIMEOUT):
+        """Spin until ``ready(node)``; DemoError naming ``what`` after ``timeout`` s."""
+        end = time.monotonic() + timeout
+        while not ready(self.node):
+            processes.check_running(processes.children)
+            if time.monotonic() > end:
+                raise DemoError(f'{what} not within {timeout:g} s')
+            self.executor.spin_once(timeout_sec=0.1)
+
+    def sim_ready(self, node):
+        return self.client.service_is_ready()
+
+    def set_real_time_factor(self, value):
+        from rcl_interfaces.srv import SetParameters
+        from rclpy.parameter import Parameter
+        request = SetParameters.Request(parameters=[
+            Parameter('sim.real_time_factor', value=float(value)).to_parameter_msg()])
+        future = self.client.call_async(request)
+        self.executor.spin_until_future_complete(future, timeout_sec=10.0)
+        if not future.done() or not future.result().results[0].successful:
+            raise DemoError('the sim refused its real-time factor')
+
+
+def _recorder_listens(node):
+    return node.count_subscribers('/odom') >= 1
+
+
+def _autopilot_listens(node):
+    return (node.count_subscribers('/odom') >= 2 and node.count_publishers('/thrust_cmd') >= 1
+            and node.count_subscribers('/autopilot/phase') >= 1)
+
+
+def start_all(processes, graph, args):
+    """The held sim, then the autopilot, each once the others listen; then release the sim.
+
+    The autopilot starts last: it would take a held sim's silence for a lost link.
+    """
+    processes.start('sim', ['-p', f'ice.thickness:={float(args.thickness)}',
+                            '-p', 'sim.initial_speed:=0.0',
+                            '-p', f'sim.real_time_factor:={HOLD_FACTOR}'])
+    graph.wait('the sim', graph.sim_ready, processes)
+    graph.wait('the recorder subscribed to the sim', _recorder_listens, processes)
+    processes.start('autopilot', ['-p', f'rams:={args.rams}', '-p',
+                                  f'backing_distance:={float(args.backing_distance)}'])
+    graph.wait('the autopilot subscribed to the sim', _autopilot_listens, processes)
+    time.sleep(SETTLE_TIME)
+    graph.set_real_time_factor(args.real_time_factor)
+
+
+def finish(processes, graph):
+    """Hold the sim, let the recorder drain its queues, finalise the bag, stop the sim."""
+    graph.set_real_time_factor(HOLD_FACTOR)
+    time.sleep(DRAIN_TIME)
+    if processes.stop('recorder') != 0:
+        raise DemoError(f'recorder failed to finalise the bag; see {processes.run_dir}/'
+                        'recorder.log')
+    processes.stop('sim')
+
+
+class LogFollower:
+    """New complete lines of a growing log file."""
+
+    def __init__(self, path):
+        self.path = path
+        self.offset = 0
+        self.partial = ''
+
+    def lines(self):
+        with open(self.path, encoding='utf-8', errors='replace') as stream:
+            stream.seek(self.offset)
+            text = self.partial + stream.read()
+            self.offset = stream.tell()
+        *complete, self.partial = text.split('\n')
+        return complete
+
+
+def follow_autopilot(processes, timeout):
+    """Show progress and summaries until the autopilot exits; the summaries."""
+    autopilot = processes.children['autopilot']
+    follower = LogFollower(autopilot.log)
+    summaries = []
+    end = time.monotonic() + timeout
+    tty = sys.stdout.isatty()
+    while True:
+        for line in follower.lines():
+            summary = RamSummary.parse(line)
+            if summary is not None:
+                summaries.append(summary)
+                print(('\n' if tty else '') + summary.line(), flush=True)
+            elif PROGRESS in line:
+                text = line.split(PROGRESS, 1)[1]
+                print(f'\r{text:<78}' if tty else text, end='' if tty else '\n', flush=True)
+        code = autopilot.process.poll()
+        if code is not None:
+            if tty:
+                print()
+            if code != 0:
+                raise DemoError(f'autopilot exited with code {code}; see {autopilot.log}')
+            return summaries
+        processes.check_running(('sim', 'recorder'))
+        if time.monotonic() > end:
+            raise DemoError(f'the rams did not finish within {timeout:g} s of wall time')
+        time.sleep(POLL_PERIOD)
+
+
+def write_report(run_dir, bag):
+    """Monitoring CSV, table and figures of the bag into ``run_dir``; the printed table."""
+    from .main import main as cli
+    if cli(['export', str(bag), '-o', str(run_dir / 'monitoring.csv')]) != 0:
+        raise DemoError('export of the bag failed')
+    text = io.StringIO()
+    with redirect_stdout(text):
+        code = cli(['report', str(bag), '--out', str(run_dir)])
+    (run_dir / 'table.txt').write_text(text.getvalue(), encoding='utf-8')
+    if code != 0:
+        raise DemoError(f'report of the bag failed (code {code})')
+    return text.getvalue()
+
+
+def _interrupt(number, frame):
+    raise KeyboardInterrupt
+
+
+def run(args):
+    signal.signal(signal.SIGTERM, _interrupt)
+    if args.rams < 1:
+        print('ramming-sim demo: --rams must be at least 1', file=sys.stderr)
+        return 2
+    run_dir = Path(args.runs, time.strftime('%Y%m%d-%H%M%S'))
+    run_dir.mkdir(parents=True, exist_ok=False)
+    env = demo_environment()
+    print(f'ramming-sim demo: {args.rams} rams in {args.thickness:g} m ice at real-time '
+          f'factor {args.real_time_factor:g}, ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}, '
+          f'run directory {run_dir}', flush=True)
+    processes = Processes(run_dir, env)
+    bag = run_dir / 'bag'
+    started = time.monotonic()
+    graph = None
+    try:
+        processes.start('recorder', ['-p', f'output:={bag}'])
+        graph = Graph()
+        start_all(processes, graph, args)
+        follow_autopilot(processes, args.timeout)
+        finish(processes, graph)
+        table = write_report(run_dir, bag)
+    except DemoError as error:
+        print(f'ramming-sim demo: {error}', file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print('ramming-sim demo: interrupted', file=sys.stderr)
+        return 130
+    finally:
+        processes.kill_all()
+        if graph is not None:
+            graph.close()
+    print(table, end='')
+    print(f'ramming-sim demo: done in {time.monotonic() - started:.0f} s; {run_dir}')
+    return 0

@@ -1,0 +1,48 @@
+"""``ramming-sim report LOG [--out DIR] [--measured]``: Table 3 and the figures of a run.
+
+LOG is a bag (directory or .mcap) or a CSV in the ship-monitoring layout of
+``ramming-sim export``. Prints the rams and the per-band table; with
+``--measured`` the paper's measured Table 3 is set beside it. Writes the PNG
+figures of :mod:`ramming_sim.logs.plots` into DIR (default ``<LOG>_report``).
+"""
+
+import os
+import sys
+
+from mcap.exceptions import McapError
+
+from ..logs import plots, report
+from ..logs.bag_reader import BagError
+from ..logs.monitoring import MonitoringFormatError
+
+
+def add_arguments(parser):
+    parser.add_argument('log', help='bag directory, .mcap file or monitoring .csv')
+    parser.add_argument('--out', metavar='DIR', help='directory for the PNG figures '
+                        '(default: <LOG>_report)')
+    parser.add_argument('--measured', action='store_true',
+                        help="set the paper's measured Table 3 beside the simulated one")
+
+
+def run(args):
+    try:
+        log = report.load(args.log)
+    except (BagError, McapError, MonitoringFormatError) as error:
+        print(f'ramming-sim report: {error}', file=sys.stderr)
+        return 2
+    if log.bag is not None and log.bag.damage:
+        print(f'ramming-sim report: warning: {log.bag.damage}', file=sys.stderr)
+    ram_list = report.rams(log)
+    if not ram_list:
+        print(f'ramming-sim report: {args.log}: no completed ram in the log', file=sys.stderr)
+        return 2
+    print('\n'.join(report.ram_lines(ram_list, log)))
+    print()
+    measured = report.read_measured() if args.measured else None
+    print('\n'.join(report.band_lines(report.bands(ram_list), measured)))
+    out = args.out or os.path.normpath(args.log).rsplit('.', 1)[0] + '_report'
+    paths = plots.write_all(log, ram_list, out)
+    print()
+    for path in paths.values():
+        print(f'wrote {path}')
+    return 0

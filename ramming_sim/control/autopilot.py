@@ -1,0 +1,177 @@
+"""The ramming autopilot as a pure state machine: ship samples in, thrust and phase out.
+
+One cycle, as an icebreaker crew rams:
+
+``backing``
+    full astern until the bow is ``backing_distance`` behind the reference
+    (the previous ram's arrival point; before the first ram the initial ice
+    edge, x = 0), then full ahead, still ``backing``, until the sternway is
+    off (vx >= 0): the ship is at rest at the start of its run.
+``accelerating``
+    full ahead through open water or the channel.
+``ramming``
+    from the first sample with ice contact: full ahead while the ship slides
+    up and stops; the ram ends by :class:`ramming_sim.core.ram.RamEnd`, fed
+    from that first contact on with the odom-frame vx and the contact flag of
+    every sample, started at that sample's time.
+``done``
+    after ``rams`` rams (0 = never): thrust 0.
+
+So ram *n* is the stretch from the first contact after the *n*-th switch to
+``accelerating`` to its :class:`RamEnd`: the report recomputes the same
+stretches from a bag (odom, ice_force and the recorded ``autopilot/phase``).
+The arrival point is the furthest bow x of the ram, penetration the
+difference of consecutive arrival points, exactly as in the campaign.
+"""
+
+from dataclasses import dataclass
+import math
+import re
+
+from ..core.ram import RamEnd, bow_x
+from ..params import SimParams
+
+BACKING = 'backing'
+ACCELERATING = 'accelerating'
+RAMMING = 'ramming'
+DONE = 'done'
+PHASES = (BACKING, ACCELERATING, RAMMING, DONE)
+
+_SIM_DEFAULTS = SimParams()
+
+
+@dataclass(frozen=True)
+class AutopilotSettings:
+    """Orders and thresholds of the autopilot (SI units, thrusts whole ship).
+
+    The ram-end values default to the scenario's (``sim.ram_end_speed``,
+    ``sim.ram_end_duration``, ``sim.ram_time_limit``) so that the autopilot
+    and the report end rams alike. ``bow_offset`` is the stem at the design
+    waterline in base_link (x forward, z up, m), a ship constant.
+    """
+
+    ahead_thrust: float = 1.6e6         # N
+    astern_thrust: float = 1.2e6        # N, magnitude
+    backing_distance: float = 170.0     # m, bow behind the reference point: 5 m/s impact
+    rams: int = 3                       # 0 = until stopped
+    stop_speed: float = _SIM_DEFAULTS.ram_end_speed       # m/s astern
+    stop_duration: float = _SIM_DEFAULTS.ram_end_duration  # s
+    ram_time_limit: float = _SIM_DEFAULTS.ram_time_limit   # s
+    bow_offset: tuple = (65.736, 0.7)   # m, Shirase II stem waterline relative to the CG
+
+
+@dataclass(frozen=True)
+class RamSummary:
+    """One ram as the autopilot measured it (distances from the initial ice edge)."""
+
+    index: int
+    rams: int                   # planned rams, 0 = unlimited
+    arrival_point: float        # m
+    penetration: float | None   # m, None for the first ram
+    max_pitch_deg: float        # deg, bow-up positive
+    impact_speed: float         # m/s, odom vx at first contact
+    start_time: float           # s, simulated time of the first contact
+    duration: float             # s, first contact to ram end
+    timed_out: bool
+
+    def line(self):
+        """The one-line log summary; :meth:`parse` reads it back."""
+        of = f'/{self.rams}' if self.rams else ''
+        pen = '-' if self.penetration is None else f'{self.penetration:.3f}'
+        flag = ' (timed out)' if self.timed_out else ''
+        return (f'ram {self.index}{of}: arrival {self.arrival_point:.3f} m, penetration '
+                f'{pen} m, max pitch {self.max_pitch_deg:.3f} deg, impact speed '
+                f'{self.impact_speed:.3f} m/s, start {self.start_time:.2f} s, duration '
+                f'{self.duration:.2f} s{flag}')
+
+    @classmethod
+    def parse(cls, text):
+        """The summary in a log line, or None if the line holds none."""
+        match = _LINE.search(text)
+        if match is None:
+            return None
+        g = match.groupdict()
+        return cls(index=int(g['index']), rams=int(g['rams'] or 0),
+                   arrival_point=float(g['arrival']),
+                   penetration=None if g['pen'] == '-' else float(g['pen']),
+                   max_pitch_deg=float(g['pitch']), impact_speed=float(g['impact']),
+                   start_time=float(g['start']), duration=float(g['duration']),
+                   timed_out=g['flag'] is not None)
+
+
+_NUMBER = r'-?[0-9.]+(?:e[-+]?[0-9]+)?|nan|-?inf'
+_LINE = re.compile(
+    rf'ram (?P<index>\d+)(?:/(?P<rams>\d+))?: arrival (?P<arrival>{_NUMBER}) m, penetration '
+    rf'(?P<pen>-|{_NUMBER}) m, max pitch (?P<pitch>{_NUMBER}) deg, impact speed '
+    rf'(?P<impact>{_NUMBER}) m/s, start (?P<start>{_NUMBER}) s, duration '
+    rf'(?P<duration>{_NUMBER}) s(?P<flag> \(timed out\))?')
+
+
+class _Ram:
+    """Running measurements of the ram in progress."""
+
+    def __init__(self, settings, sample):
+        self.end = RamEnd(speed=settings.stop_speed, duration=settings.stop_duration,
+                          time_limit=settings.ram_time_limit, start_time=sample.time)
+        self.arrival = -math.inf
+        self.max_pitch = -math.inf
+        self.impact = sample.vx
+
+    def update(self, sample, bow):
+        self.arrival = max(self.arrival, bow)
+        self.max_pitch = max(self.max_pitch, sample.pitch_up)
+        return self.end.update(sample.time, sample.vx, sample.touching)
+
+
+class Autopilot:
+    """Feed :meth:`update` with ship samples in time order; read ``phase`` and ``thrust``."""
+
+    def __init__(self, settings=AutopilotSettings()):
+        self.settings = settings
+        self.phase = BACKING
+        self.thrust = -settings.astern_thrust     # N, positive ahead
+        self.rams_done = 0
+        self.reference = 0.0    # m, arrival point the backing distance counts from
+        self.previous_arrival = None
+        self._ram = None
+
+    @property
+    def current_ram(self):
+        """Index of the ram being prepared or run (1-based), or of the last one when done."""
+        return self.rams_done if self.phase == DONE else self.rams_done + 1
+
+    def update(self, sample):
+        """Take one sample; returns the :class:`RamSummary` of a ram that just ended, or None."""
+        s = self.settings
+        bow = bow_x((sample.x, 0.0, sample.pitch_up), s.bow_offset)
+        if self.phase == BACKING:
+            if bow <= self.reference - s.backing_distance:
+                self.thrust = s.ahead_thrust
+            if self.thrust > 0.0 and sample.vx >= 0.0:
+                self.phase = ACCELERATING
+        if self.phase == ACCELERATING and sample.touching:
+            self.phase = RAMMING
+            self._ram = _Ram(s, sample)
+        if self.phase == RAMMING and self._ram.update(sample, bow):
+            return self._finish(sample)
+        return None
+
+    def _finish(self, sample):
+        ram = self._ram
+        self._ram = None
+        self.rams_done += 1
+        summary = RamSummary(
+            index=self.rams_done, rams=self.settings.rams, arrival_point=ram.arrival,
+            penetration=(None if self.previous_arrival is None
+                         else ram.arrival - self.previous_arrival),
+            max_pitch_deg=math.degrees(ram.max_pitch), impact_speed=ram.impact,
+            start_time=ram.end.start_time, duration=sample.time - ram.end.start_time,
+            timed_out=ram.end.timed_out)
+        self.previous_arrival = self.reference = ram.arrival
+        if self.settings.rams and self.rams_done >= self.settings.rams:
+            self.phase = DONE
+            self.thrust = 0.0
+        else:
+            self.phase = BACKING
+            self.thrust = -self.settings.astern_thrust
+        return summary

@@ -1,0 +1,90 @@
+"""What the autopilot knows of the ship: odometry as a navigation system reports it.
+
+:class:`ShipSample` holds one odometry sample converted to the world (odom)
+frame; :func:`odom_vx` and :func:`rep103_pitch` are the conversions from a
+nav_msgs/Odometry-like message (REP 103: twist in ``base_link``, pitch about
++y bow-down positive). :class:`SamplePairer` joins odometry and ice-force
+samples by their stamps, so that each ship sample knows whether ice touched.
+"""
+
+from collections import deque
+from dataclasses import dataclass
+import math
+
+
+@dataclass(frozen=True)
+class ShipSample:
+    """One sample of the ship: stamp (s), CG x (m, from the initial ice edge), bow-up pitch.
+
+    ``vx`` (m/s) is along the odom x axis; ``touching`` is True when the ice
+    force on the ship is nonzero.
+    """
+
+    time: float
+    x: float
+    pitch_up: float
+    vx: float
+    touching: bool
+
+
+def rep103_pitch(qx, qy, qz, qw):
+    """Pitch (rad, REP 103: about +y, bow-down positive) of a unit quaternion."""
+    return math.asin(max(-1.0, min(1.0, 2.0 * (qw * qy - qz * qx))))
+
+
+def odom_vx(body_vx, body_vz, pitch):
+    """x velocity in the odom frame (m/s) of a base_link twist at REP 103 ``pitch`` (rad)."""
+    return math.cos(pitch) * body_vx + math.sin(pitch) * body_vz
+
+
+def stamp_ns(sec, nanosec):
+    """Integer nanoseconds of a builtin_interfaces/Time."""
+    return int(sec) * 1_000_000_000 + int(nanosec)
+
+
+class SamplePairer:
+    """Join odometry and ice-force samples of equal stamp, in stamp order.
+
+    Feed :meth:`odom` with ``(stamp_ns, x, pitch, vx)`` and :meth:`ice` with
+    ``(stamp_ns, touching)`` as they arrive, in any interleaving; each call
+    returns the ship samples it completed. A sample whose partner never comes
+    (a stamp older than the other stream's oldest) is dropped and counted.
+    ``missed`` counts odometry stamps skipped between two received ones, in
+    units of the smallest stamp step seen (the publish period).
+    """
+
+    def __init__(self):
+        self._odom = deque()
+        self._ice = deque()
+        self.dropped = 0
+        self.missed = 0
+        self._last_ns = None
+        self._period_ns = None
+
+    def odom(self, ns, x, pitch, vx):
+        if self._last_ns is not None and ns > self._last_ns:
+            step = ns - self._last_ns
+            self._period_ns = step if self._period_ns is None else min(self._period_ns, step)
+            self.missed += round(step / self._period_ns) - 1
+        self._last_ns = ns
+        self._odom.append((ns, x, pitch, vx))
+        return self._drain()
+
+    def ice(self, ns, touching):
+        self._ice.append((ns, touching))
+        return self._drain()
+
+    def _drain(self):
+        done = []
+        while self._odom and self._ice:
+            odom_ns, ice_ns = self._odom[0][0], self._ice[0][0]
+            if odom_ns < ice_ns:
+                self._odom.popleft()
+                self.dropped += 1
+            elif ice_ns < odom_ns:
+                self._ice.popleft()
+                self.dropped += 1
+            else:
+                ns, x, pitch, vx = self._odom.popleft()
+                done.append(ShipSample(ns * 1e-9, x, -pitch, vx, self._ice.popleft()[1]))
+        return done

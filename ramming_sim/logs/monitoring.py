@@ -1,0 +1,90 @@
+"""The ship-monitoring CSV: what Shirase II's monitoring system records, from a log.
+
+Every 0.01 s: time, position along track (the centre of gravity, as GPS gives
+it), speed over ground, pitch (bow-up negative, as in the paper's Figs. 3-4),
+roll (0 in this 2D model, kept for the layout) and applied thrust; every 1.0 s
+the ice thickness of the electromagnetic sensor (empty cell in between).
+Every header names its unit. :func:`read_csv` reads the layout back, so a
+measured log and a simulated one go through the same report.
+"""
+
+import csv
+import math
+
+import numpy as np
+
+from .shiplog import NS, Series, ShipLog
+
+KNOT = 1852.0 / 3600.0          # m/s
+COLUMNS = ('time [s]', 'position [m]', 'speed over ground [kt]', 'pitch [deg]',
+           'roll [deg]', 'thrust [kN]', 'ice thickness [m]')
+
+
+class MonitoringFormatError(ValueError):
+    """A CSV is not in the monitoring layout; the message is one line."""
+
+
+def _at_samples(series, t_ns):
+    """{sample index: value} of a series, each value at the sample nearest its stamp."""
+    if len(series.t_ns) == 0:
+        return {}
+    index = np.clip(np.searchsorted(t_ns, series.t_ns), 0, len(t_ns) - 1)
+    before = np.clip(index - 1, 0, len(t_ns) - 1)
+    nearer = np.where(np.abs(t_ns[before] - series.t_ns) < np.abs(t_ns[index] - series.t_ns),
+                      before, index)
+    return dict(zip(nearer.tolist(), series.values.tolist()))
+
+
+def rows(log):
+    """The CSV rows (without header) of a :class:`ShipLog`."""
+    thrust = _at_samples(log.thrust, log.t_ns)
+    thickness = _at_samples(log.thickness, log.t_ns)
+    for i, t_ns in enumerate(log.t_ns.tolist()):
+        f = thrust.get(i, math.nan)
+        h = thickness.get(i)
+        yield (f'{t_ns / NS:.2f}', f'{log.x[i]:.4f}', f'{log.speed[i] / KNOT:.4f}',
+               f'{-math.degrees(log.pitch[i]):.5f}', '0.0',
+               '' if math.isnan(f) else f'{f / 1e3:.3f}', '' if h is None else f'{h:.3f}')
+
+
+def write_csv(log, stream):
+    writer = csv.writer(stream, lineterminator='\n')
+    writer.writerow(COLUMNS)
+    writer.writerows(rows(log))
+
+
+def _number(text, line, column):
+    try:
+        return float(text) if text.strip() else math.nan
+    except ValueError:
+        raise MonitoringFormatError(f'line {line}: {column} = {text!r} is not a number'
+                                    ) from None
+
+
+def read_csv(path):
+    """A :class:`ShipLog` of a monitoring CSV.
+
+    The along-track velocity is the speed over ground, signed by the direction
+    of the position track (GPS speed has no sign; positions are too coarse to
+    differentiate for the 0.05 m/s of the ram-end rule).
+    """
+    try:
+        with open(path, newline='', encoding='utf-8') as stream:
+            table = list(csv.reader(stream))
+    except (OSError, UnicodeDecodeError) as error:
+        raise MonitoringFormatError(f'{path}: cannot read: {error}') from None
+    if not table or tuple(c.strip() for c in table[0][:len(COLUMNS)]) != COLUMNS:
+        raise MonitoringFormatError(f'{path}: header is not {",".join(COLUMNS)}')
+    data = np.array([[_number(v, n, c) for v, c in zip(r, COLUMNS)]
+                     for n, r in enumerate(table[1:], start=2) if r], dtype=float)
+    if len(data) < 2:
+        raise MonitoringFormatError(f'{path}: fewer than two samples')
+    t_ns = np.round(data[:, 0] * NS).astype(np.int64)
+    x = data[:, 1]
+    thrust_ok = ~np.isnan(data[:, 5])
+    thick_ok = ~np.isnan(data[:, 6])
+    return ShipLog(t_ns=t_ns, x=x, z=np.zeros(len(x)), pitch=-np.radians(data[:, 3]),
+                   vx=np.sign(np.gradient(x, t_ns / NS)) * data[:, 2] * KNOT,
+                   speed=data[:, 2] * KNOT,
+                   thrust=Series(t_ns[thrust_ok], data[thrust_ok, 5] * 1e3),
+                   thickness=Series(t_ns[thick_ok], data[thick_ok, 6]))

@@ -1,0 +1,68 @@
+"""The campaign's bag: the sim node's topics written from the core, with no ROS process.
+
+:class:`CampaignBagRecorder` is the ``recorder`` of
+:func:`ramming_sim.core.ram.run_campaign`: after every 0.01 s sample it writes
+the topics the publish schedule of :mod:`ramming_sim.ros.topics` makes due at
+that step, built by :mod:`ramming_sim.ros.messages` and stamped in simulated
+time, exactly as the live ``sim`` node publishes them (the wall-clock
+``diagnostics`` excepted). The scenario record goes in first, so even a cut
+file rebuilds the scene; the ram start times go in at the end.
+"""
+
+from rclpy.serialization import serialize_message
+
+from ..params import ParameterError
+from ..ros.messages import build
+from ..ros.topics import PublishSchedule, topic_table
+from .bag_writer import BagExistsError, BagWriter
+from .scene import CAMPAIGN_RECORD, SCENARIO_RECORD, campaign_record, scenario_record
+from .schemas import type_name_of
+
+
+def absolute(name, namespace='/'):
+    """A topic name of the table resolved in ``namespace`` (``odom`` -> ``/odom``)."""
+    return name if name.startswith('/') else namespace.rstrip('/') + '/' + name
+
+
+class CampaignBagRecorder:
+    """Write a campaign as the bag a live recording of the sim node would give."""
+
+    def __init__(self, path, scenario, publish_rate=100.0, overwrite=False):
+        try:
+            self.writer = BagWriter(path, overwrite=overwrite)
+        except BagExistsError as error:
+            # the campaign command reports bad input as a ParameterError (exit 2)
+            raise ParameterError(str(error)) from None
+        self.dt = scenario.sim.dt
+        topics = [t for t in topic_table(publish_rate) if not t.live_only]
+        self.schedule = PublishSchedule(topics, self.dt)
+        for topic in topics:
+            self.writer.add_topic(absolute(topic.name), type_name_of(topic.type),
+                                  [topic.qos.profile()])
+        self.writer.add_metadata(SCENARIO_RECORD, scenario_record(scenario))
+        self.thrust = None
+        self.ram_starts = []
+
+    def _step(self, sim):
+        return int(round(sim.time / self.dt))
+
+    def _stamp(self, step):
+        return int(round(step * self.dt * 1e9))
+
+    def ram_started(self, sim, index):
+        """Remember where ram ``index`` starts (the stamp of the state it starts from)."""
+        self.ram_starts.append(self._stamp(self._step(sim)))
+
+    def sample(self, sim):
+        """Write every topic due at the simulator's current step."""
+        step = self._step(sim)
+        ns = self._stamp(step)
+        self.thrust = sim.sample.thrust
+        for topic in self.schedule.due(step):
+            self.writer.write(absolute(topic.name),
+                              ns, serialize_message(build(topic.name, sim, ns)))
+
+    def close(self):
+        self.writer.add_metadata(CAMPAIGN_RECORD,
+                                 campaign_record(self.thrust or 0.0, self.ram_starts))
+        self.writer.close()

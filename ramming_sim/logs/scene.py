@@ -1,0 +1,46 @@
+"""The scenario record of a bag: every parameter and the hull, so tools rebuild the scene.
+
+Stored as the MCAP metadata record :data:`SCENARIO_RECORD` (string keys and
+values): each physics parameter under its dotted name (``ice.thickness``) as
+``repr`` of the float, which reads back exactly, and the hull geometry of the
+core (body frame, origin at the centre of gravity) as JSON under ``hull.*``.
+A campaign bag also has the record :data:`CAMPAIGN_RECORD` with the start
+time of every ram, so the report splits rams exactly as the campaign did.
+"""
+
+import json
+
+from ..core.hull import build_hull
+from ..params import Scenario, names
+
+SCENARIO_RECORD = 'ramming_sim/scenario'
+CAMPAIGN_RECORD = 'ramming_sim/campaign'
+HULL_KEYS = ('outline', 'stem_waterline', 'bow_shoulder', 'cg_hull')
+
+
+def scenario_record(scenario, hull=None):
+    """{key: text} of a :class:`Scenario` and its hull (built if not given)."""
+    hull = build_hull(scenario.ship, scenario.water) if hull is None else hull
+    record = {name: repr(value) for name, value in scenario.flat().items()}
+    record.update({f'hull.{k}': json.dumps(getattr(hull, k).tolist()) for k in HULL_KEYS})
+    return record
+
+
+def scenario_from_record(record):
+    """The :class:`Scenario` of a scenario record (unknown keys ignored)."""
+    return Scenario().with_values({n: float(record[n]) for n in names() if n in record})
+
+
+def hull_from_record(record):
+    """{'outline': [[x, z], ...], 'stem_waterline': [x, z], ...} of a scenario record."""
+    return {k: json.loads(record[f'hull.{k}']) for k in HULL_KEYS if f'hull.{k}' in record}
+
+
+def campaign_record(thrust, ram_starts):
+    """{key: text} of a campaign: thrust (N per m of breadth) and ram start stamps (ns)."""
+    return {'thrust_per_m': repr(float(thrust)), 'ram_starts_ns': json.dumps(list(ram_starts))}
+
+
+def ram_starts_from_record(record):
+    """The ram start stamps (ns) of a campaign record."""
+    return [int(v) for v in json.loads(record['ram_starts_ns'])]

@@ -1,0 +1,197 @@
+"""`ramming-sim demo` end to end: three ROS processes, the bag, the report, the physics.
+
+One demo run at the demo's default real-time factor (module fixture, a few
+minutes) feeds the checks; a second, interrupted run checks that nothing it
+started outlives it.
+"""
+
+import math
+import os
+from pathlib import Path
+import re
+import signal
+import subprocess
+import sys
+import time
+import uuid
+
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
+import numpy as np
+import pytest
+from rosbags.highlevel import AnyReader
+
+from ramming_sim.control.autopilot import RamSummary
+from ramming_sim.core import Simulator
+from ramming_sim.logs import report
+from ramming_sim.logs.offline import absolute
+from ramming_sim.ros.topics import topic_table
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+BIN = Path(sys.executable).parent
+RAMS = 3
+DEMO_TIMEOUT = 330.0        # s wall
+#: the autopilot logs penetrations to the mm, the report computes them from the same samples
+PENETRATION_TOLERANCE = 2e-3    # m
+ODOMETRY_TOLERANCE = 0.01       # m
+PERIOD_NS = 10_000_000          # odom at 100 Hz of simulated time
+MARK = 'RAMMING_DEMO_TEST_MARK'
+
+
+def _start_demo(runs, out_path, mark):
+    env = dict(os.environ, PYTHONUNBUFFERED='1', **{MARK: mark})
+    with open(out_path, 'w', encoding='utf-8') as out:
+        return subprocess.Popen([str(BIN / 'ramming-sim'), 'demo', '--runs', str(runs),
+                                 '--rams', str(RAMS)], env=env, stdout=out,
+                                stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def _marked_processes(mark):
+    """PIDs of live processes whose environment carries ``mark``."""
+    found = []
+    for entry in Path('/proc').iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            if f'{MARK}={mark}'.encode() in (entry / 'environ').read_bytes().split(b'\0'):
+                found.append(int(entry.name))
+        except OSError:
+            pass
+    return found
+
+
+@pytest.fixture(scope='module')
+def demo(tmp_path_factory):
+    """(exit code, output, run directory) of one complete demo run."""
+    runs = tmp_path_factory.mktemp('runs')
+    out_path = runs.parent / 'demo.out'
+    process = _start_demo(runs, out_path, uuid.uuid4().hex)
+    try:
+        process.wait(DEMO_TIMEOUT)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGINT)
+            process.wait(30.0)
+    run_dirs = sorted(runs.iterdir())
+    return process.returncode, out_path.read_text(), run_dirs[-1] if run_dirs else None
+
+
+@pytest.fixture(scope='module')
+def log(demo):
+    return report.load(demo[2] / 'bag')
+
+
+@pytest.fixture(scope='module')
+def summaries(demo):
+    lines = (demo[2] / 'autopilot.log').read_text().splitlines()
+    return [s for s in map(RamSummary.parse, lines) if s is not None]
+
+
+def test_demo_writes_the_run_directory_and_prints_the_table(demo):
+    code, output, run_dir = demo
+    assert code == 0, output
+    for name in ('bag/metadata.yaml', 'monitoring.csv', 'table.txt', 'speed_pitch.png',
+                 'ice_force.png', 'autopilot.log', 'sim.log', 'recorder.log'):
+        assert (run_dir / name).exists(), name
+    assert 'penetration [m]' in output and 'real-time factor' in output
+    assert re.search(rf'ram {RAMS} of {RAMS}', output)
+    assert (run_dir / 'table.txt').read_text() in output
+
+
+def test_at_least_three_rams_near_five_metres_per_second(summaries, log):
+    assert len(summaries) >= RAMS and len(report.rams(log)) >= RAMS
+    for summary in summaries:
+        assert 4.5 < summary.impact_speed < 5.5, summary
+        assert not summary.timed_out
+
+
+def test_no_odom_message_lost(log):
+    steps = np.diff(log.t_ns)
+    assert log.t_ns[0] <= PERIOD_NS
+    assert np.all(steps == PERIOD_NS), f'{int(np.sum(steps != PERIOD_NS))} gaps'
+
+
+def test_live_bag_read_by_rosbags_and_mcap_ros2_has_every_topic_at_its_rate(demo):
+    """Independent readers decode every message with the bag's own schemas."""
+    bag = demo[2] / 'bag'
+    rates = {absolute(t.name): t.rate for t in topic_table()}
+    with AnyReader([bag]) as reader:            # no default typestore: the bag's schemas
+        counts = {c.topic: c.msgcount for c in reader.connections}
+        stamps = []
+        for connection, timestamp, raw in reader.messages():
+            msg = reader.deserialize(raw, connection.msgtype)
+            if connection.topic == '/odom':
+                assert (msg.header.frame_id, msg.child_frame_id) == ('odom', 'base_link')
+                stamps.append(timestamp)
+    assert set(counts) == set(rates) | {'/thrust_cmd', '/autopilot/phase'}
+    span = (stamps[-1] - stamps[0]) * 1e-9
+    for topic, rate in rates.items():
+        assert abs(counts[topic] - span * rate) <= 1.0 + 1e-9, (topic, counts[topic], span)
+    factory = DecoderFactory()
+    decoded = dict.fromkeys(counts, 0)
+    with open(next(bag.glob('*.mcap')), 'rb') as stream:
+        for schema, channel, message in make_reader(stream).iter_messages():
+            factory.decoder_for(channel.message_encoding, schema)(message.data)
+            decoded[channel.topic] += 1
+    assert decoded == counts
+
+
+def test_autopilot_and_report_agree_on_every_ram(summaries, log):
+    rams = report.rams(log)
+    assert len(rams) == len(summaries)
+    for summary, ram in zip(summaries, rams):
+        assert ram.arrival == pytest.approx(summary.arrival_point, abs=PENETRATION_TOLERANCE)
+        if summary.penetration is None:
+            assert math.isnan(ram.penetration)
+        else:
+            assert ram.penetration == pytest.approx(summary.penetration,
+                                                    abs=PENETRATION_TOLERANCE)
+
+
+def test_recorded_thrust_through_the_core_reproduces_the_odometry(log):
+    """The live node and the offline core are the same physics.
+
+    ``/thrust`` at stamp t is the thrust that acted over the period ending at t
+    (the recorder logs unstamped messages at the simulated time they were
+    published), so the core, advanced period by period with it, must retrace
+    the recorded odometry.
+    """
+    sim = Simulator(log.scenario)
+    steps = round(PERIOD_NS * 1e-9 / log.scenario.sim.dt)
+    thrust = dict(zip(log.thrust.t_ns.tolist(), log.thrust.values.tolist()))
+    assert len(thrust) == len(log.thrust.t_ns), 'two thrust messages with one stamp'
+    breadth = log.scenario.ship.breadth
+    worst = 0.0
+    t_ns = 0
+    for i, stamp in enumerate(log.t_ns.tolist()):
+        while t_ns < stamp:
+            t_ns += PERIOD_NS
+            sim.advance(steps, thrust[t_ns] / breadth)
+        x, z, pitch = sim.ship_pose
+        worst = max(worst, abs(x - log.x[i]), abs(z - log.z[i]),
+                    abs(pitch - log.pitch[i]) * log.scenario.ship.length_waterline / 2)
+    assert worst < ODOMETRY_TOLERANCE
+
+
+def test_interrupted_demo_leaves_no_process_behind(tmp_path):
+    mark = uuid.uuid4().hex
+    out_path = tmp_path / 'demo.out'
+    process = _start_demo(tmp_path / 'runs', out_path, mark)
+    try:
+        end = time.monotonic() + 60.0
+        while 'started autopilot' not in out_path.read_text() and time.monotonic() < end:
+            assert process.poll() is None, out_path.read_text()
+            time.sleep(0.2)
+        assert len(_marked_processes(mark)) >= 4      # the demo and its three children
+        time.sleep(2.0)
+        os.killpg(process.pid, signal.SIGINT)
+        assert process.wait(30.0) == 130
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+    assert _marked_processes(mark) == []
+    for pid in map(int, re.findall(r'\(pid (\d+)\)', out_path.read_text())):
+        with pytest.raises(ProcessLookupError):
+            os.killpg(pid, 0)

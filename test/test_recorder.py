@@ -1,0 +1,85 @@
+"""The recorder node as a real process: bad input, clean finalisation, and the sim at speed.
+
+The sim starts held (real-time factor 1e-9) as in the demo; once the
+recorder's subscription has matched, the real-time factor is set to the
+demo's, and not one odom message may be lost: consecutive stamps exactly
+one publish period apart. SIGTERM (and SIGINT) leave a finished bag.
+"""
+
+import time
+
+import numpy as np
+from package_facts import CHECKOUT
+import pytest
+from ros_helpers import Probe, run_node, start_node, stop_node
+
+from ramming_sim.cli.demo import HOLD_FACTOR, REAL_TIME_FACTOR
+from ramming_sim.logs.bag_reader import Bag
+from ramming_sim.logs.bag_writer import BagWriter
+from ramming_sim.logs.scene import SCENARIO_RECORD, scenario_from_record
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+SIM_NODE = 'ramming_sim'
+CONFIG = str(CHECKOUT / 'config' / 'shirase_ii.yaml')
+PERIOD_NS = 10_000_000          # odom at 100 Hz of simulated time
+RECORD_WALL = 6.0               # s of wall time recorded at the demo's real-time factor
+
+
+@pytest.fixture
+def probe():
+    probe = Probe('recorder_test_probe')
+    yield probe
+    probe.close()
+
+
+def test_existing_bag_is_refused_with_one_line(ros_env, tmp_path):
+    BagWriter(str(tmp_path / 'run')).close()
+    result = run_node('recorder', ['--ros-args', '-p', f'output:={tmp_path / "run"}'], ros_env)
+    assert result.returncode == 2
+    assert 'exists' in result.stderr and len(result.stderr.strip().splitlines()) == 1
+    assert 'Traceback' not in result.stderr
+
+
+def test_missing_output_is_refused(ros_env):
+    result = run_node('recorder', [], ros_env)
+    assert result.returncode == 2 and 'output' in result.stderr
+
+
+def recorder_matched(probe, topic='/odom'):
+    infos = probe.node.get_subscriptions_info_by_topic(topic)
+    return any(i.node_name == 'recorder' for i in infos)
+
+
+def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_env, tmp_path):
+    bag = tmp_path / 'run'
+    sim_log, rec_log = tmp_path / 'sim.log', tmp_path / 'recorder.log'
+    sim = start_node('sim', ['--ros-args', '--params-file', CONFIG, '-p', 'ice.thickness:=3.5',
+                             '-p', f'sim.real_time_factor:={HOLD_FACTOR}'], ros_env, sim_log)
+    recorder = start_node('recorder', ['--ros-args', '-p', f'output:={bag}'], ros_env, rec_log)
+    try:
+        assert probe.spin_until(lambda: recorder_matched(probe), 60.0), rec_log.read_text()
+        assert probe.spin_until(
+            lambda: probe.node.get_publishers_info_by_topic('/odom'), 60.0), sim_log.read_text()
+        time.sleep(1.0)
+        assert probe.set_parameter(SIM_NODE, 'sim.real_time_factor',
+                                   REAL_TIME_FACTOR).successful
+        time.sleep(RECORD_WALL)
+        recorder.terminate()        # SIGTERM
+        recorder.wait(30)
+    finally:
+        code, output = stop_node(recorder, rec_log)
+        stop_node(sim, sim_log)
+    assert code == 0, output
+    assert (bag / 'metadata.yaml').is_file()
+    read = Bag(str(bag))
+    assert read.damage is None
+    stamps = np.array([m.log_time for m in read.messages(['/odom'])])
+    assert len(stamps) > 300, f'only {len(stamps)} odom messages'
+    gaps = np.flatnonzero(np.diff(stamps) != PERIOD_NS)
+    assert len(gaps) == 0, f'odom gaps after stamps {stamps[gaps][:5]}'
+    assert scenario_from_record(read.metadata[SCENARIO_RECORD]).ice.thickness == 3.5
+    topics = read.topics()
+    for name in ('/odom', '/pitch', '/ice_force', '/ice_force/contact', '/ice_force/friction',
+                 '/thrust', '/clock'):
+        assert topics[name].count == pytest.approx(len(stamps), abs=2), name
