@@ -18,11 +18,9 @@ from .model import (
     N_OUT,
     OUT_CONTACT_M,
     OUT_CONTACT_X,
-    OUT_CONTACT_Z,
     OUT_CRUSH_LENGTH,
     OUT_FRICTION_M,
     OUT_FRICTION_X,
-    OUT_FRICTION_Z,
     OUT_PLATE_VERTICAL,
     OUT_TOUCHING,
     PLATE_BOTTOM,
@@ -35,6 +33,10 @@ from .model import (
     plate_row,
 )
 from .step import UNSTABLE, run_steps
+
+#: the output columns (x, z, moment) of the contact and the friction load
+_CONTACT = slice(OUT_CONTACT_X, OUT_CONTACT_M + 1)
+_FRICTION = slice(OUT_FRICTION_X, OUT_FRICTION_M + 1)
 
 
 class NumericalInstabilityError(RuntimeError):
@@ -142,23 +144,27 @@ class Simulator:
         """Run ``n_steps`` at ``thrust`` (N per m of breadth); returns the list of events."""
         events = []
         left = int(n_steps)
-        total = np.zeros(N_OUT)
+        thrust = float(thrust)
+        total = None            # sums of the outputs over the calls, if more than one
         taken = 0
         while left > 0:
-            args = (self.model, self.data, float(thrust), left, self._mean,
+            args = (self.model, self.data, thrust, left, self._mean,
                     self.hull.stem_waterline, self._peak)
             if self._run_steps is None:
                 self._run_steps = entry_point(run_steps, args)
             steps, reason = self._run_steps(*args)
-            total += self._mean * steps
+            if steps < left or total is not None:   # a birth or retirement split the run
+                total = self._mean * steps if total is None else total + self._mean * steps
             taken += steps
             left -= steps
-            events += self._drain_events()
+            if self.data.n_events[0]:
+                events += self._drain_events()
             if reason == UNSTABLE:
                 raise NumericalInstabilityError(
                     f'numerical instability at t = {self.time:.4f} s: ship state '
                     f'{self.data.q[SHIP].tolist()}; no results are reported')
-        self.sample = self._make_sample(total / max(taken, 1), float(thrust))
+        mean = self._mean if total is None else total / max(taken, 1)
+        self.sample = self._make_sample(mean, thrust)
         return events
 
     def _drain_events(self):
@@ -170,8 +176,7 @@ class Simulator:
                 for t, f, p, x, length, i in rows]
 
     def _make_sample(self, mean, thrust):
-        return Sample(contact=mean[[OUT_CONTACT_X, OUT_CONTACT_Z, OUT_CONTACT_M]].copy(),
-                      friction=mean[[OUT_FRICTION_X, OUT_FRICTION_Z, OUT_FRICTION_M]].copy(),
+        return Sample(contact=mean[_CONTACT].copy(), friction=mean[_FRICTION].copy(),
                       plate_vertical=float(mean[OUT_PLATE_VERTICAL]),
                       crush_length=float(mean[OUT_CRUSH_LENGTH]),
                       touching=bool(mean[OUT_TOUCHING] > 0.0), thrust=thrust)
@@ -194,12 +199,12 @@ class Simulator:
     @property
     def ship_pose(self):
         """(x, z, pitch) of the centre of gravity; pitch in rad, bow-up positive."""
-        return tuple(float(v) for v in self.data.q[SHIP])
+        return tuple(self.data.q[SHIP].tolist())
 
     @property
     def ship_velocity(self):
         """(vx, vz, pitch rate) in the world frame."""
-        return tuple(float(v) for v in self.data.v[SHIP])
+        return tuple(self.data.v[SHIP].tolist())
 
     @property
     def bow_x(self):
