@@ -127,7 +127,11 @@ def test_live_bag_read_by_rosbags_and_mcap_ros2_has_every_topic_at_its_rate(demo
     assert set(counts) == set(rates) | {'/thrust_cmd', '/autopilot/phase'}
     span = (stamps[-1] - stamps[0]) * 1e-9
     for topic, rate in rates.items():
-        assert abs(counts[topic] - span * rate) <= 1.0 + 1e-9, (topic, counts[topic], span)
+        expected = span * rate
+        if topic == '/clock':   # KEEP_LAST 1 by design: a loaded machine may skip a few
+            assert 0.95 * expected <= counts[topic] <= expected + 1.0, counts[topic]
+        else:
+            assert abs(counts[topic] - expected) <= 1.0 + 1e-9, (topic, counts[topic], span)
     factory = DecoderFactory()
     decoded = dict.fromkeys(counts, 0)
     with open(next(bag.glob('*.mcap')), 'rb') as stream:

@@ -9,6 +9,9 @@ import re
 import xml.etree.ElementTree as ET
 
 from package_facts import CHECKOUT, EXECUTABLES
+import yaml
+
+from ramming_sim.scenario_file import NODE_NAME
 
 LAUNCH_FILE = CHECKOUT / 'launch' / 'ramming.launch.xml'
 SHARE_REF = re.compile(r'\$\(find-pkg-share ramming_sim\)/([^\s"$]+)')
@@ -28,3 +31,12 @@ def test_referenced_share_files_exist_in_checkout():
     assert 'config/shirase_ii.yaml' in references
     missing = [ref for ref in references if not (CHECKOUT / ref).is_file()]
     assert not missing, f'referenced but not in the checkout: {missing}'
+
+
+def test_node_names_are_those_the_parameter_file_and_the_tools_expect():
+    """The parameter file addresses the node ``ramming_sim``: renamed, it would get none."""
+    names = {node.get('exec'): node.get('name')
+             for node in ET.parse(LAUNCH_FILE).getroot().iter('node')}
+    assert names == {'sim': NODE_NAME, 'autopilot': 'autopilot', 'recorder': 'recorder'}
+    document = yaml.safe_load((CHECKOUT / 'config' / 'shirase_ii.yaml').read_text())
+    assert [key.split('/')[-1] for key in document] == [NODE_NAME]

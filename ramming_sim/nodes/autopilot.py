@@ -20,18 +20,16 @@ import time
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import Float64, String
 
 from ..control.autopilot import DONE, Autopilot, AutopilotSettings
 from ..control.samples import SamplePairer, odom_vx, rep103_pitch, stamp_ns
-from ..control.supervision import RateMeter, StopRequest, Watchdog
-from ..ros_env import ensure_ament_prefix
+from ..control.supervision import RateMeter, Watchdog
 from .sim import split_ros_args
+from .stoppable import run_stoppable
 
 NODE_NAME = 'autopilot'
 EXIT_LINK_LOST = 3
@@ -226,14 +224,4 @@ def main(argv=None):
     """Entry point of ``ros2 run ramming_sim autopilot``: --help needs no ROS."""
     argv = sys.argv[1:] if argv is None else argv
     _parser().parse_args(split_ros_args(argv)[0])
-    ensure_ament_prefix()
-    rclpy.init(args=[NODE_NAME, *argv], signal_handler_options=SignalHandlerOptions.NO)
-    stop = StopRequest().install()
-    node = None
-    try:
-        node = AutopilotNode()
-        return run(node, stop)
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    return run_stoppable(NODE_NAME, argv, AutopilotNode, run)

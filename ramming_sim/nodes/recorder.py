@@ -28,10 +28,9 @@ import struct
 import sys
 import time
 
-from ..control.supervision import StopRequest
 from ..logs.publication_time import PublicationTime
-from ..ros_env import ensure_ament_prefix
 from .sim import split_ros_args
+from .stoppable import run_stoppable
 
 NODE_NAME = 'recorder'
 EXIT_BAD_INPUT = 2
@@ -250,20 +249,13 @@ def record(node, stop):
     return 0
 
 
+def _make_node():
+    import rclpy
+    return rclpy.create_node(NODE_NAME)
+
+
 def main(argv=None):
     """Entry point of ``ros2 run ramming_sim recorder``: --help needs no ROS."""
     argv = sys.argv[1:] if argv is None else argv
     _parser().parse_args(split_ros_args(argv)[0])
-    ensure_ament_prefix()
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
-    rclpy.init(args=[NODE_NAME, *argv], signal_handler_options=SignalHandlerOptions.NO)
-    stop = StopRequest().install()
-    node = None
-    try:
-        node = rclpy.create_node(NODE_NAME)
-        return record(node, stop)
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    return run_stoppable(NODE_NAME, argv, _make_node, record)

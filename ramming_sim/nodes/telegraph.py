@@ -16,13 +16,10 @@ import threading
 import time
 
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
-import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import Float64
 
-from ..control.supervision import StopRequest
 from ..control.telegraph import (
     DEFAULT_THRUST,
     ORDERS,
@@ -30,8 +27,8 @@ from ..control.telegraph import (
     parse_order,
     thrust_table,
 )
-from ..ros_env import ensure_ament_prefix
 from .sim import split_ros_args
+from .stoppable import run_stoppable
 
 NODE_NAME = 'telegraph'
 EXIT_BAD_PARAMETER = 2
@@ -120,6 +117,11 @@ def run(node, stop, lines):
     return 0
 
 
+def _take_orders(node, stop):
+    print('telegraph: type an order (help lists them)', flush=True)
+    return run(node, stop, sys.stdin)
+
+
 def _parser():
     return argparse.ArgumentParser(
         prog=NODE_NAME, description=__doc__.split('\n')[0],
@@ -131,18 +133,8 @@ def main(argv=None):
     """Entry point of ``ros2 run ramming_sim telegraph``: --help needs no ROS."""
     argv = sys.argv[1:] if argv is None else argv
     _parser().parse_args(split_ros_args(argv)[0])
-    ensure_ament_prefix()
-    rclpy.init(args=[NODE_NAME, *argv], signal_handler_options=SignalHandlerOptions.NO)
-    stop = StopRequest().install()
-    node = None
     try:
-        node = TelegraphNode()
-        print('telegraph: type an order (help lists them)', flush=True)
-        return run(node, stop, sys.stdin)
+        return run_stoppable(NODE_NAME, argv, TelegraphNode, _take_orders)
     except ValueError as error:
         print(f'telegraph: {error}', file=sys.stderr)
         return EXIT_BAD_PARAMETER
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()

@@ -55,10 +55,11 @@ class Qos:
 
 DEFAULT_QOS = Qos()
 CLOCK_QOS = Qos(depth=1)
-#: the ship-state topics keep 1 s of 100 Hz history: a reliable subscriber (the
-#: recorder) that stalls for a few wall milliseconds while the sim publishes a burst
-#: of periods gets the samples lost in transport resent instead of overwritten
-STATE_QOS = Qos(depth=100)
+#: the ship-state topics keep 10 s of 100 Hz history (2 s of wall time at the demo's
+#: real-time factor 5): a reliable subscriber (the recorder, the autopilot) starved of
+#: CPU while the sim publishes a burst of periods gets a sample lost in transport resent
+#: instead of overwritten in the writer's history
+STATE_QOS = Qos(depth=1000)
 
 
 @dataclass(frozen=True)
