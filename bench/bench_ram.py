@@ -22,6 +22,7 @@ from numba import njit
 import numpy as np
 
 from ramming_sim.cli.scenario_args import NODE_SETTINGS
+from ramming_sim.core.contact import detect_floe_contacts
 from ramming_sim.core.ram import SAMPLE_PERIOD, run_campaign
 from ramming_sim.core.simulator import Simulator
 from ramming_sim.core.step import _contacts, _failure, _forces, _impulses, _integrate
@@ -53,20 +54,24 @@ def _restore(d, saved):
 
 
 @njit(cache=True)
-def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, hull_box, forces, corners):
+def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, forces, corners):
     """``repeats`` times: restore ``saved``, then run the first ``prefix`` stages."""
     for _ in range(repeats):
         _restore(d, saved)
         if prefix >= 1:
-            _forces(m, d, thrust, world_hull, forces, corners)
+            _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners)
         if prefix >= 2:
-            _contacts(m, d, world_hull, hull_box, forces)
+            _contacts(m, d.q, d.v, d.plate, d.columns, d.out, world_hull, forces)
+            d.n_contacts[0] = 0
+            if d.alive[1:].any():
+                detect_floe_contacts(m, d, world_hull)
         if prefix >= 3:
-            _impulses(m, d, forces)
+            _impulses(m, d.q, d.v, d.alive, d.inv_mass, d.inv_inertia, forces, d.contacts,
+                      d.n_contacts[0], d.out)
         if prefix >= 4:
-            _integrate(m, d)
+            _integrate(m, d.q, d.v, d.alive, d.inv_mass, d.contacts, d.n_contacts[0], d.time)
         if prefix >= 5:
-            _failure(m, d)
+            _failure(m, d.out, d.plate)
 
 
 def copy_data(d):
@@ -99,8 +104,7 @@ def prefix_costs(model, states):
     costs = np.zeros((len(states), len(STAGES) + 1))
     for row, saved in enumerate(states):
         work = copy_data(saved)
-        buffers = (np.empty_like(model.hull), np.zeros(4), np.zeros((work.q.shape[0], 3)),
-                   np.zeros((4, 2)))
+        buffers = (np.empty_like(model.hull), np.zeros((work.q.shape[0], 3)), np.zeros((4, 2)))
         # a throw-away call compiles (or loads) this file's timing loop outside the timings
         _run_prefix(len(STAGES), 1, model, work, saved, THRUST, *buffers)
         for prefix in range(len(STAGES) + 1):

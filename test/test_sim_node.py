@@ -118,8 +118,13 @@ def test_bad_start_up_parameters_exit_2_with_one_line(ros_env, tmp_path):
         assert len(lines) == 1 and reason in lines[0] and 'Traceback' not in output, output
 
 
-def acceleration(probe, window):
-    """(fitted dvx/dt, mean v|v|) of the odometry over ``window`` wall seconds."""
+def acceleration(probe, window, settle=0.3):
+    """(fitted dvx/dt, mean v|v|) of the odometry over ``window`` wall seconds.
+
+    ``settle`` wall seconds are spun first, so that odometry still queued from
+    before the last thrust change is not in the fit.
+    """
+    probe.spin_for(settle)
     probe.received['odom'].clear()
     probe.spin_for(window)
     odom = probe.messages('odom')

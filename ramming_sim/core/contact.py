@@ -38,8 +38,25 @@ from .model import (
 HULL_DEPTH_LIMIT = 3.0
 
 
-@njit(cache=True)
-def crush_plate(m, d, world_hull):
+@njit(cache=True, inline='always')
+def _column_load(m, tx, tz):
+    """Load of one column in contact with the hull segment along (tx, tz), Eqs. 1-2.
+
+    Returns the unit tangent, the normal out of the hull into the ice, the
+    crushed length s / cos(theta), the crushing force -n F_nom with
+    F_nom = sigma_c s / cos(theta), and -f_i F_nom, which times the sliding
+    direction is the friction force. The same for every column under one
+    segment, so :func:`crush_plate` works it out once per segment.
+    """
+    length = np.hypot(tx, tz)
+    ux, uz = tx / length, tz / length
+    nx, nz = uz, -ux
+    f_nom = m.compressive_strength * m.column_spacing / ux
+    return ux, uz, nx, nz, m.column_spacing / ux, -nx * f_nom, -nz * f_nom, -m.friction * f_nom
+
+
+@njit(cache=True, inline='always')
+def crush_plate(m, q, v, plate, columns, world_hull, out):
     """Crushing force of the plate ice on the ship (Eqs. 1-3), and ice consumption.
 
     For each column under the hull's lower boundary: where the hull has gone
@@ -49,24 +66,27 @@ def crush_plate(m, d, world_hull):
     column carries F_nom = sigma_c * ds along the inward hull normal (Eq. 1)
     and Coulomb friction f_i F_nom against the sliding speed (Eq. 2). For a
     stem at angle theta this is F_nom (-sin t - f cos t, cos t - f sin t)
-    on a ship sliding forward and up (Eq. 3, corrected).
+    on a ship sliding forward and up (Eq. 3, corrected). ``q`` and ``v``
+    are the poses and velocities of the bodies, ``columns`` the column tops;
+    the forces on the ship are added to ``out``.
     """
-    q, v, out = d.q[SHIP], d.v[SHIP], d.out
-    edge, zbot = d.plate[PLATE_EDGE], d.plate[PLATE_BOTTOM]
-    s, cols = m.column_spacing, d.columns
+    edge, zbot = plate[PLATE_EDGE], plate[PLATE_BOTTOM]
+    s = m.column_spacing
     n_lower = world_hull.shape[0]
     first = int((world_hull[0, 0] - edge) / s)
     i0 = max(first, 0)
-    i1 = min(int((world_hull[n_lower - 1, 0] - edge) / s) + 1, cols.shape[0])
+    i1 = min(int((world_hull[n_lower - 1, 0] - edge) / s) + 1, columns.shape[0])
     # no column top is above the intact plate's; a rising hull segment above this
     # ceiling stays clear of the ice up to its end, so its columns are skipped
-    ceiling = d.plate[PLATE_TOP] + m.contact_tolerance + 1e-6
+    ceiling = plate[PLATE_TOP] + m.contact_tolerance + 1e-6
     j = 0
-    skip_to = i0
-    for i in range(i0, i1):
-        if i < skip_to:
-            continue
-        x = edge + (i + 0.5) * s
+    loaded = -1  # the segment whose column load is in ux ... friction_force
+    ux = uz = nx = nz = crushed = fx = fz = friction_force = 0.0
+    i = i0
+    while i < i1:
+        col = i
+        i += 1
+        x = edge + (col + 0.5) * s
         while j < n_lower - 2 and world_hull[j + 1, 0] < x:
             j += 1
         ax, az = world_hull[j, 0], world_hull[j, 1]
@@ -75,33 +95,31 @@ def crush_plate(m, d, world_hull):
             continue
         z_hull = az + (x - ax) * tz / tx
         if z_hull > ceiling and tz >= 0.0:
-            skip_to = int((ax + tx - edge) / s - 0.5)
+            i = max(int((ax + tx - edge) / s - 0.5), i)
             continue
-        top = cols[i]
+        top = columns[col]
         if top <= zbot or z_hull - top > m.contact_tolerance:
             continue
         if z_hull <= zbot:
-            cols[i] = zbot
+            columns[col] = zbot
             continue
         if z_hull < top:
-            cols[i] = z_hull
-        length = np.hypot(tx, tz)
-        tx, tz = tx / length, tz / length
-        nx, nz = tz, -tx  # outward from the hull, into the ice
-        rx, rz = x - q[0], z_hull - q[1]
-        vx, vz = point_velocity(v, rx, rz)
+            columns[col] = z_hull
+        if j != loaded:
+            ux, uz, nx, nz, crushed, fx, fz, friction_force = _column_load(m, tx, tz)
+            loaded = j
+        rx, rz = x - q[SHIP, 0], z_hull - q[SHIP, 1]
+        vx, vz = point_velocity(v, SHIP, rx, rz)
         out[OUT_TOUCHING] = 1.0
         if vx * nx + vz * nz < 0.0:
             continue
-        f_nom = m.compressive_strength * s / tx
-        out[OUT_CRUSH_LENGTH] += s / tx
-        fx, fz = -nx * f_nom, -nz * f_nom
+        out[OUT_CRUSH_LENGTH] += crushed
         out[OUT_CONTACT_X] += fx
         out[OUT_CONTACT_Z] += fz
         out[OUT_CONTACT_M] += cross(rx, rz, fx, fz)
-        slide = vx * tx + vz * tz
+        slide = vx * ux + vz * uz
         scale = min(abs(slide) / m.friction_speed, 1.0) * (1.0 if slide > 0.0 else -1.0)
-        gx, gz = -m.friction * f_nom * scale * tx, -m.friction * f_nom * scale * tz
+        gx, gz = friction_force * scale * ux, friction_force * scale * uz
         out[OUT_FRICTION_X] += gx
         out[OUT_FRICTION_Z] += gz
         out[OUT_FRICTION_M] += cross(rx, rz, gx, gz)
@@ -109,29 +127,38 @@ def crush_plate(m, d, world_hull):
 
 
 @njit(cache=True, inline='always')
-def hull_distance(cx, cz, world_hull):
-    """Signed distance of a point below the hull's lower boundary, and the outward normal."""
+def hull_normals(world_hull, normals):
+    """Outward unit normal of each segment of the hull's lower boundary, into ``normals``."""
+    for j in range(world_hull.shape[0] - 1):
+        tx, tz = world_hull[j + 1, 0] - world_hull[j, 0], world_hull[j + 1, 1] - world_hull[j, 1]
+        length = np.hypot(tx, tz)
+        normals[j, 0], normals[j, 1] = tz / length, -tx / length
+
+
+@njit(cache=True, inline='always')
+def hull_distance(cx, cz, world_hull, normals):
+    """Signed distance of a point below the hull's lower boundary, and the outward normal.
+
+    ``normals`` are those of :func:`hull_normals`.
+    """
     n = world_hull.shape[0]
     if cx < world_hull[0, 0] or cx > world_hull[n - 1, 0]:
         return 1e9, 0.0, 0.0
     j = 0
     while j < n - 2 and world_hull[j + 1, 0] < cx:
         j += 1
-    ax, az = world_hull[j, 0], world_hull[j, 1]
-    tx, tz = world_hull[j + 1, 0] - ax, world_hull[j + 1, 1] - az
-    length = np.hypot(tx, tz)
-    nx, nz = tz / length, -tx / length
-    return (cx - ax) * nx + (cz - az) * nz, nx, nz
+    nx, nz = normals[j, 0], normals[j, 1]
+    return (cx - world_hull[j, 0]) * nx + (cz - world_hull[j, 1]) * nz, nx, nz
 
 
 @njit(cache=True, inline='always')
-def plate_distance(cx, cz, plate, columns, spacing):
-    """Signed distance of a point from the plate (crushed seat included), outward normal."""
-    edge, zbot = plate[PLATE_EDGE], plate[PLATE_BOTTOM]
-    i = int((cx - edge) / spacing)
-    top = plate[PLATE_TOP]
-    if 0 <= i < columns.shape[0]:
-        top = columns[i]
+def plate_distance(cx, cz, edge, top, zbot):
+    """Signed distance of a point from the plate, and the outward normal.
+
+    ``top`` is the top of the ice column under the point (the crushed seat).
+    Numbers only: an array taken here would cost the compiled code its
+    reference counting once per contact circle.
+    """
     front, below, above = edge - cx, zbot - cz, cz - top
     if front >= below and front >= above:
         return front, -1.0, 0.0
@@ -140,23 +167,22 @@ def plate_distance(cx, cz, plate, columns, spacing):
     return above, 0.0, 1.0
 
 
-@njit(cache=True)
-def _add_contact(d, a, b, sx, sz, snx, snz, weight, deepest):
+@njit(cache=True, inline='always')
+def _add_contact(contacts, n_contacts, a, b, sx, sz, snx, snz, weight, deepest):
     """Store one merged contact: impulse on body ``a`` along n, from body ``b``."""
     if weight <= 0.0:
         return
     norm = np.hypot(snx, snz)
     if norm == 0.0:
         return
-    k = d.n_contacts[0]
-    if k >= d.contacts.shape[0]:
+    k = n_contacts[0]
+    if k >= contacts.shape[0]:
         return
-    c = d.contacts[k]
-    c[0], c[1] = a, b
-    c[2], c[3] = sx / weight, sz / weight
-    c[4], c[5] = snx / norm, snz / norm
-    c[6] = deepest
-    d.n_contacts[0] = k + 1
+    contacts[k, 0], contacts[k, 1] = a, b
+    contacts[k, 2], contacts[k, 3] = sx / weight, sz / weight
+    contacts[k, 4], contacts[k, 5] = snx / norm, snz / norm
+    contacts[k, 6] = deepest
+    n_contacts[0] = k + 1
 
 
 @njit(cache=True, inline='always')
@@ -177,16 +203,17 @@ def _floe_circle(q, circles, i, c, s):
     return q[0] + c * lx - s * lz, q[1] + s * lx + c * lz
 
 
-@njit(cache=True)
-def _circles_against_floe(d, a, b, sign, acc):
+@njit(cache=True, inline='always')
+def _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, sign, acc):
     """Circles of floe ``a`` inside floe ``b``; normals out of ``b`` times ``sign``."""
-    ca, sa = np.cos(d.q[a, 2]), np.sin(d.q[a, 2])
-    cb, sb = np.cos(d.q[b, 2]), np.sin(d.q[b, 2])
-    hx, hz = 0.5 * d.size[b, 0], 0.5 * d.size[b, 1]
-    r = d.circle_radius[a]
-    for i in range(d.n_circles[a]):
-        wx, wz = _floe_circle(d.q[a], d.circles[a], i, ca, sa)
-        dx, dz = wx - d.q[b, 0], wz - d.q[b, 1]
+    ca, sa = np.cos(q[a, 2]), np.sin(q[a, 2])
+    cb, sb = np.cos(q[b, 2]), np.sin(q[b, 2])
+    hx, hz = 0.5 * size[b, 0], 0.5 * size[b, 1]
+    r = circle_radius[a]
+    qa, circles_a = q[a], circles[a]
+    for i in range(n_circles[a]):
+        wx, wz = _floe_circle(qa, circles_a, i, ca, sa)
+        dx, dz = wx - q[b, 0], wz - q[b, 1]
         lx, lz = cb * dx + sb * dz, -sb * dx + cb * dz
         dist, nlx, nlz = box_distance(lx, lz, hx, hz)
         depth = r - dist
@@ -196,49 +223,73 @@ def _circles_against_floe(d, a, b, sign, acc):
 
 
 @njit(cache=True, inline='always')
-def _reach(d, a):
+def _reach(size, a):
     """Radius of a circle around floe ``a`` that holds all of it (m)."""
-    return 0.5 * np.hypot(d.size[a, 0], d.size[a, 1])
+    return 0.5 * np.hypot(size[a, 0], size[a, 1])
 
 
-@njit(cache=True)
-def detect_floe_contacts(m, d, world_hull, hull_box):
-    """Circle contacts of every live floe with the ship, the plate and other floes."""
-    d.n_contacts[0] = 0
-    n = d.q.shape[0]
+@njit(cache=True, inline='always')
+def detect_floe_contacts(m, d, world_hull):
+    """Circle contacts of every live floe with the ship, the plate and other floes.
+
+    They are appended to ``d.contacts``; the caller empties it first. Only
+    floes that reach into the hull's bounding box are tested against the
+    hull. The arrays of ``d`` are taken out once: handing ``d`` itself on
+    costs the compiled code a reference count per array.
+    """
+    q, size, alive, columns = d.q, d.size, d.alive, d.columns
+    edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
+    circles, n_circles, circle_radius = d.circles, d.n_circles, d.circle_radius
+    contacts, n_contacts = d.contacts, d.n_contacts
+    normals = np.empty((world_hull.shape[0] - 1, 2))
+    hull_normals(world_hull, normals)
+    hull_x0 = hull_z0 = np.inf
+    hull_x1 = hull_z1 = -np.inf
+    for i in range(world_hull.shape[0]):
+        hull_x0 = min(hull_x0, world_hull[i, 0])
+        hull_x1 = max(hull_x1, world_hull[i, 0])
+        hull_z0 = min(hull_z0, world_hull[i, 1])
+        hull_z1 = max(hull_z1, world_hull[i, 1])
+    n = q.shape[0]
     acc = np.zeros(6)
     for a in range(1, n):
-        if not d.alive[a]:
+        if not alive[a]:
             continue
-        reach = _reach(d, a)
-        xa, za = d.q[a, 0], d.q[a, 1]
-        ca, sa = np.cos(d.q[a, 2]), np.sin(d.q[a, 2])
-        r = d.circle_radius[a]
-        if (xa + reach > hull_box[0] and xa - reach < hull_box[1]
-                and za + reach > hull_box[2] and za - reach < hull_box[3]):
+        reach = _reach(size, a)
+        xa, za = q[a, 0], q[a, 1]
+        ca, sa = np.cos(q[a, 2]), np.sin(q[a, 2])
+        r = circle_radius[a]
+        qa, circles_a = q[a], circles[a]
+        if (xa + reach > hull_x0 and xa - reach < hull_x1
+                and za + reach > hull_z0 and za - reach < hull_z1):
             acc[:] = 0.0
-            for i in range(d.n_circles[a]):
-                wx, wz = _floe_circle(d.q[a], d.circles[a], i, ca, sa)
-                dist, nx, nz = hull_distance(wx, wz, world_hull)
+            for i in range(n_circles[a]):
+                wx, wz = _floe_circle(qa, circles_a, i, ca, sa)
+                dist, nx, nz = hull_distance(wx, wz, world_hull, normals)
                 depth = r - dist
                 if depth > 0.0 and dist > -HULL_DEPTH_LIMIT:
                     _accumulate(acc, depth, wx, wz, nx, nz)
-            _add_contact(d, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4], acc[5])
-        if xa + reach > d.plate[PLATE_EDGE] and za - reach < d.plate[PLATE_TOP]:
+            _add_contact(contacts, n_contacts, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4],
+                         acc[5])
+        if xa + reach > edge and za - reach < top:
             acc[:] = 0.0
-            for i in range(d.n_circles[a]):
-                wx, wz = _floe_circle(d.q[a], d.circles[a], i, ca, sa)
-                dist, nx, nz = plate_distance(wx, wz, d.plate, d.columns, m.column_spacing)
+            for i in range(n_circles[a]):
+                wx, wz = _floe_circle(qa, circles_a, i, ca, sa)
+                column = int((wx - edge) / m.column_spacing)
+                top_here = columns[column] if 0 <= column < columns.shape[0] else top
+                dist, nx, nz = plate_distance(wx, wz, edge, top_here, bottom)
                 depth = r - dist
                 if depth > 0.0:
                     _accumulate(acc, depth, wx, wz, nx, nz)
-            _add_contact(d, a, PLATE, acc[0], acc[1], acc[2], acc[3], acc[4], acc[5])
+            _add_contact(contacts, n_contacts, a, PLATE, acc[0], acc[1], acc[2], acc[3], acc[4],
+                         acc[5])
         for b in range(a + 1, n):
-            if not d.alive[b]:
+            if not alive[b]:
                 continue
-            if np.hypot(d.q[b, 0] - xa, d.q[b, 1] - za) > reach + _reach(d, b):
+            if np.hypot(q[b, 0] - xa, q[b, 1] - za) > reach + _reach(size, b):
                 continue
             acc[:] = 0.0
-            _circles_against_floe(d, a, b, 1.0, acc)
-            _circles_against_floe(d, b, a, -1.0, acc)
-            _add_contact(d, a, b, acc[0], acc[1], acc[2], acc[3], acc[4], acc[5])
+            _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, 1.0, acc)
+            _circles_against_floe(q, size, circles, n_circles, circle_radius, b, a, -1.0, acc)
+            _add_contact(contacts, n_contacts, a, b, acc[0], acc[1], acc[2], acc[3], acc[4],
+                         acc[5])

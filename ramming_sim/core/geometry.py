@@ -8,7 +8,7 @@ from numba import njit
 import numpy as np
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def to_world(q, local, out):
     """Body-frame points ``local`` of a body at pose ``q`` into world ``out``."""
     c, s = np.cos(q[2]), np.sin(q[2])
@@ -18,9 +18,13 @@ def to_world(q, local, out):
 
 
 @njit(cache=True, inline='always')
-def point_velocity(v, rx, rz):
-    """Velocity of the body point at offset (rx, rz) from the centre of mass."""
-    return v[0] - v[2] * rz, v[1] + v[2] * rx
+def point_velocity(v, b, rx, rz):
+    """Velocity of the point of body ``b`` at offset (rx, rz) from its centre of mass.
+
+    ``v`` holds the velocities of all bodies (B, 3); indexing it here rather
+    than passing a row spares the compiled code a reference-counted view.
+    """
+    return v[b, 0] - v[b, 2] * rz, v[b, 1] + v[b, 2] * rx
 
 
 @njit(cache=True, inline='always')
@@ -29,7 +33,7 @@ def cross(ax, az, bx, bz):
     return ax * bz - az * bx
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def immersed_area_centroid(points, n, level):
     """Area and centroid of the part of a closed polygon with z <= level.
 

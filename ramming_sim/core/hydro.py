@@ -6,7 +6,7 @@ import numpy as np
 from .geometry import immersed_area_centroid, to_world
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def ship_forces(m, q, v, thrust, world_hull):
     """Force (x, z) and pitch moment about the CG on the ship, per metre of breadth.
 
@@ -25,7 +25,7 @@ def ship_forces(m, q, v, thrust, world_hull):
     return fx, fz, moment
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def floe_forces(m, q, v, length, thickness, corners):
     """Gravity, buoyancy and quadratic drag (Eq. 7) on one rectangular floe.
 

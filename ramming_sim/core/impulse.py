@@ -30,37 +30,44 @@ def impulse_magnitude(v_rel, restitution, inv_mass_a, inv_mass_b, inv_inertia_a,
 
 
 @njit(cache=True, inline='always')
-def _apply(v, inv_mass, inv_inertia, body, jx, jz, rx, rz):
-    """Add an impulse (jx, jz) at lever arm (rx, rz) to a body; the plate (< 0) is fixed."""
-    if body < 0:
-        return
-    v[body, 0] += jx * inv_mass[body]
-    v[body, 1] += jz * inv_mass[body]
-    v[body, 2] += cross(rx, rz, jx, jz) * inv_inertia[body]
+def _apply(v, body, jx, jz, rx, rz, inv_mass, inv_inertia):
+    """Add an impulse (jx, jz) at lever arm (rx, rz) to a body (never the plate, which is fixed).
+
+    Callers test for the plate: a branch here, around the use of ``v``,
+    would cost the compiled code a reference count of ``v`` per impulse.
+    """
+    v[body, 0] += jx * inv_mass
+    v[body, 1] += jz * inv_mass
+    v[body, 2] += cross(rx, rz, jx, jz) * inv_inertia
 
 
 @njit(cache=True, inline='always')
 def _relative_velocity(v, a, b, rax, raz, rbx, rbz):
     """Velocity of the contact point on body a relative to the one on body b."""
-    vx, vz = point_velocity(v[a], rax, raz)
+    vx, vz = point_velocity(v, a, rax, raz)
     if b >= 0:
-        ux, uz = point_velocity(v[b], rbx, rbz)
+        ux, uz = point_velocity(v, b, rbx, rbz)
         vx -= ux
         vz -= uz
     return vx, vz
 
 
 @njit(cache=True, inline='always')
-def _lever_arms(q, inv_mass, inv_inertia, c):
-    """Bodies, lever arms and the inverse mass and inertia of body b of a contact row."""
-    a, b = int(c[0]), int(c[1])
-    rax, raz = c[2] - q[a, 0], c[3] - q[a, 1]
+def _lever_arms(q, inv_mass, inv_inertia, contacts, k):
+    """Bodies, lever arms and the inverse mass and inertia of body b of contact ``k``.
+
+    The contact rows are indexed in place throughout this module: a row
+    taken out as a view would cost the compiled code a reference count.
+    """
+    a, b = int(contacts[k, 0]), int(contacts[k, 1])
+    px, pz = contacts[k, 2], contacts[k, 3]
+    rax, raz = px - q[a, 0], pz - q[a, 1]
     if b == PLATE:
         return a, b, rax, raz, 0.0, 0.0, 0.0, 0.0
-    return a, b, rax, raz, c[2] - q[b, 0], c[3] - q[b, 1], inv_mass[b], inv_inertia[b]
+    return a, b, rax, raz, px - q[b, 0], pz - q[b, 1], inv_mass[b], inv_inertia[b]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _prepare(m, q, v, inv_mass, inv_inertia, contacts, n):
     """Target normal speed of each contact: restitution of the approach (Eq. 6).
 
@@ -68,55 +75,61 @@ def _prepare(m, q, v, inv_mass, inv_inertia, contacts, n):
     by impulses, so that pushing a floe out of the hull costs the ship momentum.
     """
     for k in range(n):
-        c = contacts[k]
-        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(q, inv_mass, inv_inertia, c)
+        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(q, inv_mass, inv_inertia, contacts, k)
         vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-        v_n = vx * c[4] + vz * c[5]
-        bias = min(m.position_correction * max(c[6] - m.penetration_slop, 0.0) / m.dt,
+        v_n = vx * contacts[k, 4] + vz * contacts[k, 5]
+        bias = min(m.position_correction * max(contacts[k, 6] - m.penetration_slop, 0.0) / m.dt,
                    m.separation_speed)
-        c[7] = c[8] = 0.0
-        c[9] = max(-m.restitution * v_n if v_n < 0.0 else 0.0, bias)
+        contacts[k, 7] = contacts[k, 8] = 0.0
+        contacts[k, 9] = max(-m.restitution * v_n if v_n < 0.0 else 0.0, bias)
 
 
-@njit(cache=True)
-def _sweep(friction, q, v, inv_mass, inv_inertia, contacts, n):
-    """One pass of normal and friction impulses over the contacts (accumulated, clamped)."""
-    for k in range(n):
-        c = contacts[k]
-        a, b, rax, raz, rbx, rbz, inv_mb, inv_ib = _lever_arms(q, inv_mass, inv_inertia, c)
-        nx, nz = c[4], c[5]
-        vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-        j_step = impulse_magnitude(vx * nx + vz * nz - c[9], 0.0, inv_mass[a], inv_mb,
-                                   inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
-                                   cross(rbx, rbz, nx, nz))
-        j_total = max(c[7] + j_step, 0.0)
-        j = j_total - c[7]
-        c[7] = j_total
-        _apply(v, inv_mass, inv_inertia, a, j * nx, j * nz, rax, raz)
-        _apply(v, inv_mass, inv_inertia, b, -j * nx, -j * nz, rbx, rbz)
-        tx, tz = -nz, nx
-        vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-        kt = (inv_mass[a] + inv_mb + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
-              + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
-        limit = friction * c[7]
-        jt_total = min(max(c[8] - (vx * tx + vz * tz) / kt, -limit), limit)
-        jt = jt_total - c[8]
-        c[8] = jt_total
-        _apply(v, inv_mass, inv_inertia, a, jt * tx, jt * tz, rax, raz)
-        _apply(v, inv_mass, inv_inertia, b, -jt * tx, -jt * tz, rbx, rbz)
+@njit(cache=True, inline='always')
+def _sweeps(friction, passes, q, v, inv_mass, inv_inertia, contacts, n):
+    """``passes`` passes of normal and friction impulses over the contacts (accumulated, clamped).
+
+    All passes in one call: each inlined call takes its own references to the arrays.
+    """
+    for _ in range(passes):
+        for k in range(n):
+            a, b, rax, raz, rbx, rbz, inv_mb, inv_ib = _lever_arms(q, inv_mass, inv_inertia,
+                                                                   contacts, k)
+            nx, nz = contacts[k, 4], contacts[k, 5]
+            vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
+            j_step = impulse_magnitude(vx * nx + vz * nz - contacts[k, 9], 0.0, inv_mass[a],
+                                       inv_mb, inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
+                                       cross(rbx, rbz, nx, nz))
+            j_total = max(contacts[k, 7] + j_step, 0.0)
+            j = j_total - contacts[k, 7]
+            contacts[k, 7] = j_total
+            _apply(v, a, j * nx, j * nz, rax, raz, inv_mass[a], inv_inertia[a])
+            if b >= 0:
+                _apply(v, b, -j * nx, -j * nz, rbx, rbz, inv_mb, inv_ib)
+            tx, tz = -nz, nx
+            vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
+            kt = (inv_mass[a] + inv_mb + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
+                  + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
+            limit = friction * contacts[k, 7]
+            jt_total = min(max(contacts[k, 8] - (vx * tx + vz * tz) / kt, -limit), limit)
+            jt = jt_total - contacts[k, 8]
+            contacts[k, 8] = jt_total
+            _apply(v, a, jt * tx, jt * tz, rax, raz, inv_mass[a], inv_inertia[a])
+            if b >= 0:
+                _apply(v, b, -jt * tx, -jt * tz, rbx, rbz, inv_mb, inv_ib)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _record_on_ship(impulse_duration, q, contacts, n, out):
     """Impulses on the ship as peak forces over ``impulse_duration`` (contact and friction)."""
     for k in range(n):
-        c = contacts[k]
-        if int(c[1]) != SHIP:
+        if int(contacts[k, 1]) != SHIP:
             continue
-        rx, rz = c[2] - q[SHIP, 0], c[3] - q[SHIP, 1]
+        rx, rz = contacts[k, 2] - q[SHIP, 0], contacts[k, 3] - q[SHIP, 1]
         f = -1.0 / impulse_duration
-        jnx, jnz = f * c[7] * c[4], f * c[7] * c[5]
-        jtx, jtz = -f * c[8] * c[5], f * c[8] * c[4]
+        j_n, j_t = contacts[k, 7], contacts[k, 8]
+        nx, nz = contacts[k, 4], contacts[k, 5]
+        jnx, jnz = f * j_n * nx, f * j_n * nz
+        jtx, jtz = -f * j_t * nz, f * j_t * nx
         out[OUT_CONTACT_X] += jnx
         out[OUT_CONTACT_Z] += jnz
         out[OUT_CONTACT_M] += cross(rx, rz, jnx, jnz)
@@ -126,27 +139,31 @@ def _record_on_ship(impulse_duration, q, contacts, n, out):
         out[OUT_TOUCHING] = 1.0
 
 
-@njit(cache=True)
-def resolve_contacts(m, d):
-    """Normal impulses (Eq. 6) with Coulomb friction, over all contacts, iterated.
+@njit(cache=True, inline='always')
+def apply_impulses(m, q, v, inv_mass, inv_inertia, contacts, n, out):
+    """Normal impulses (Eq. 6) with Coulomb friction, over the first ``n`` contacts, iterated.
 
     One pass of sequential impulses cannot stop a floe jammed between the
     hull and the plate: the ship's impulse sees the floe alone. So the
     contacts are swept ``impulse_iterations`` times, accumulating each
     contact's impulse (kept >= 0, friction within f_i times it) towards the
-    target normal speed set by :func:`_prepare`.
+    target normal speed set by :func:`_prepare`. The arrays are those of
+    :class:`~ramming_sim.core.model.Data`, passed one by one because the
+    compiled step pays a reference count per array for every Data it hands on.
     """
-    n = d.n_contacts[0]
-    if n == 0:
-        return
-    _prepare(m, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, n)
-    for _ in range(m.impulse_iterations):
-        _sweep(m.friction, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, n)
-    _record_on_ship(m.impulse_duration, d.q, d.contacts, n, d.out)
+    _prepare(m, q, v, inv_mass, inv_inertia, contacts, n)
+    _sweeps(m.friction, m.impulse_iterations, q, v, inv_mass, inv_inertia, contacts, n)
+    _record_on_ship(m.impulse_duration, q, contacts, n, out)
 
 
 @njit(cache=True)
-def correct_positions(m, d):
+def resolve_contacts(m, d):
+    """:func:`apply_impulses` on the contacts of a :class:`~ramming_sim.core.model.Data`."""
+    apply_impulses(m, d.q, d.v, d.inv_mass, d.inv_inertia, d.contacts, d.n_contacts[0], d.out)
+
+
+@njit(cache=True, inline='always')
+def correct_positions(m, q, inv_mass, contacts, n):
     """Push floes out of what they penetrate (not a force: a projection of positions).
 
     Impulses stop approach but cannot undo an overlap (a floe is born inside
@@ -155,19 +172,18 @@ def correct_positions(m, d):
     the inverse masses of two floes; the ship and the plate are not moved,
     and floe-ship overlaps are left to the separation speed of the impulses.
     """
-    for k in range(d.n_contacts[0]):
-        c = d.contacts[k]
-        a, b = int(c[0]), int(c[1])
+    for k in range(n):
+        a, b = int(contacts[k, 0]), int(contacts[k, 1])
         if b == SHIP:
             continue
-        excess = c[6] - m.penetration_slop
+        excess = contacts[k, 6] - m.penetration_slop
         if excess <= 0.0:
             continue
         shift = m.position_correction * excess
         if b >= 1:
-            share_a = d.inv_mass[a] / (d.inv_mass[a] + d.inv_mass[b])
-            d.q[b, 0] -= shift * (1.0 - share_a) * c[4]
-            d.q[b, 1] -= shift * (1.0 - share_a) * c[5]
+            share_a = inv_mass[a] / (inv_mass[a] + inv_mass[b])
+            q[b, 0] -= shift * (1.0 - share_a) * contacts[k, 4]
+            q[b, 1] -= shift * (1.0 - share_a) * contacts[k, 5]
             shift *= share_a
-        d.q[a, 0] += shift * c[4]
-        d.q[a, 1] += shift * c[5]
+        q[a, 0] += shift * contacts[k, 4]
+        q[a, 1] += shift * contacts[k, 5]
