@@ -7,15 +7,13 @@ the writer refuses to overwrite, and a cut file reads back up to the cut.
 """
 
 import math
-from pathlib import Path
 import re
 
+from independent_readers import decode_with_mcap_ros2, read_with_rosbags
 from mcap.reader import make_reader
-from mcap_ros2.decoder import DecoderFactory
 import pytest
 from rclpy.qos import QoSProfile
 from rclpy.serialization import serialize_message
-from rosbags.highlevel import AnyReader
 from std_msgs.msg import Float64
 import yaml
 
@@ -99,12 +97,13 @@ def test_every_nested_type_is_defined_once():
 
 def test_rosbags_reads_every_channel_with_the_bags_own_definitions(campaign_bag):
     path, campaign = campaign_bag
-    with AnyReader([Path(path)]) as reader:     # no default typestore: the bag's schemas
-        counts = {c.topic: c.msgcount for c in reader.connections}
-        assert set(counts) == set(RATES)
-        last = {}
-        for connection, timestamp, raw in reader.messages():
-            last[connection.topic] = reader.deserialize(raw, connection.msgtype)
+    last = {}
+
+    def keep_last(topic, timestamp, msg):
+        last[topic] = msg
+
+    counts = read_with_rosbags(path, keep_last)
+    assert set(counts) == set(RATES)
     total = duration(campaign)
     for topic, rate in RATES.items():
         assert counts[topic] == math.floor(total * rate + 1e-6), topic
@@ -114,13 +113,7 @@ def test_rosbags_reads_every_channel_with_the_bags_own_definitions(campaign_bag)
 
 def test_mcap_ros2_decodes_every_message(campaign_bag):
     path, _ = campaign_bag
-    factory = DecoderFactory()
-    counts = {}
-    with open(path / 'campaign_0.mcap', 'rb') as stream:
-        for schema, channel, message in make_reader(stream).iter_messages():
-            decoder = factory.decoder_for(channel.message_encoding, schema)
-            decoder(message.data)
-            counts[channel.topic] = counts.get(channel.topic, 0) + 1
+    counts = decode_with_mcap_ros2(path / 'campaign_0.mcap')
     stamps = [m.log_time for m in Bag(str(path)).messages(['/odom'])]
     assert all(b - a == 10_000_000 for a, b in zip(stamps, stamps[1:]))
     assert counts['/odom'] == len(stamps)

@@ -15,11 +15,9 @@ import sys
 import time
 import uuid
 
-from mcap.reader import make_reader
-from mcap_ros2.decoder import DecoderFactory
+from independent_readers import decode_with_mcap_ros2, read_with_rosbags
 import numpy as np
 import pytest
-from rosbags.highlevel import AnyReader
 
 from ramming_sim.control.autopilot import RamSummary
 from ramming_sim.core import Simulator
@@ -116,14 +114,14 @@ def test_live_bag_read_by_rosbags_and_mcap_ros2_has_every_topic_at_its_rate(demo
     """Independent readers decode every message with the bag's own schemas."""
     bag = demo[2] / 'bag'
     rates = {absolute(t.name): t.rate for t in topic_table()}
-    with AnyReader([bag]) as reader:            # no default typestore: the bag's schemas
-        counts = {c.topic: c.msgcount for c in reader.connections}
-        stamps = []
-        for connection, timestamp, raw in reader.messages():
-            msg = reader.deserialize(raw, connection.msgtype)
-            if connection.topic == '/odom':
-                assert (msg.header.frame_id, msg.child_frame_id) == ('odom', 'base_link')
-                stamps.append(timestamp)
+    stamps = []
+
+    def visit(topic, timestamp, msg):
+        if topic == '/odom':
+            assert (msg.header.frame_id, msg.child_frame_id) == ('odom', 'base_link')
+            stamps.append(timestamp)
+
+    counts = read_with_rosbags(bag, visit)
     assert set(counts) == set(rates) | {'/thrust_cmd', '/autopilot/phase'}
     span = (stamps[-1] - stamps[0]) * 1e-9
     for topic, rate in rates.items():
@@ -132,12 +130,7 @@ def test_live_bag_read_by_rosbags_and_mcap_ros2_has_every_topic_at_its_rate(demo
             assert 0.95 * expected <= counts[topic] <= expected + 1.0, counts[topic]
         else:
             assert abs(counts[topic] - expected) <= 1.0 + 1e-9, (topic, counts[topic], span)
-    factory = DecoderFactory()
-    decoded = dict.fromkeys(counts, 0)
-    with open(next(bag.glob('*.mcap')), 'rb') as stream:
-        for schema, channel, message in make_reader(stream).iter_messages():
-            factory.decoder_for(channel.message_encoding, schema)(message.data)
-            decoded[channel.topic] += 1
+    decoded = decode_with_mcap_ros2(next(bag.glob('*.mcap')))
     assert decoded == counts
 
 

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from ..control.autopilot import ACCELERATING
+from ..control.samples import stamp_ns
 from ..core.hull import build_hull
 from ..params import Scenario
 from .bag_reader import Bag, BagError
@@ -129,14 +130,14 @@ def from_bag(path):
     for topic, log_time, msg in bag.decoded(list(names.values())):
         key = topic_of[topic]
         if key == 'odom':
-            stamp = msg.header.stamp.sec * NS + msg.header.stamp.nanosec
+            stamp = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
             p, q, v = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist.linear
             a = _bow_up(q)
             odom.append((stamp, p.x, p.z, a, math.cos(a) * v.x - math.sin(a) * v.z))
         elif key in scalars:
             scalars[key].append((log_time, msg.data))
         else:
-            stamp = msg.header.stamp.sec * NS + msg.header.stamp.nanosec
+            stamp = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
             forces.setdefault(key, []).append((stamp, msg.wrench.force.x, msg.wrench.force.z))
     if not odom:
         raise BagError(f'{bag.path}: no {names["odom"]} messages')

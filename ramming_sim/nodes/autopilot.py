@@ -22,21 +22,20 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64, String
 
 from ..control.autopilot import DONE, Autopilot, AutopilotSettings
 from ..control.samples import SamplePairer, odom_vx, rep103_pitch, stamp_ns
 from ..control.supervision import RateMeter, Watchdog
-from .sim import split_ros_args
+from ..ros.topics import Qos
+from .command_line import split_ros_args
 from .stoppable import run_stoppable
 
 NODE_NAME = 'autopilot'
 EXIT_LINK_LOST = 3
 #: reliable, deep enough for 10 s of 100 Hz samples while the node is busy
-SAMPLE_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
-PHASE_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
+SAMPLE_QOS = Qos(depth=1000).profile()
+PHASE_QOS = Qos(transient_local=True, depth=1).profile()
 #: wall seconds to wait for the sim to report the final 0 N applied
 STOP_CONFIRM_TIMEOUT = 1.0
 SPIN_TIMEOUT = 0.05     # s wall

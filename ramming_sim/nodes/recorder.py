@@ -29,11 +29,10 @@ import sys
 import time
 
 from ..logs.publication_time import PublicationTime
-from .sim import split_ros_args
+from .command_line import refuse, split_ros_args
 from .stoppable import run_stoppable
 
 NODE_NAME = 'recorder'
-EXIT_BAD_INPUT = 2
 SPIN_TIMEOUT = 0.05         # s wall
 GRAPH_PERIOD = 0.5          # s wall, how often topics of unknown type are looked up
 SCENARIO_TIMEOUT = 10.0     # s wall from the first odom publisher to its answer
@@ -90,12 +89,9 @@ class RecorderNode:
             self._subscribe(self.time_base, *self.known[self.time_base])
 
     def _subscribe(self, topic, type_name, latched):
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-
         from ..logs.schemas import message_class
-        qos = QoSProfile(depth=self.depth, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL if latched
-                         else DurabilityPolicy.VOLATILE)
+        from ..ros.topics import Qos
+        qos = Qos(transient_local=latched, depth=self.depth).profile()
         stamped = self._first_field(type_name) in _STAMP_FIRST
         self.subscriptions[topic] = self.node.create_subscription(
             message_class(type_name), topic,
@@ -105,14 +101,15 @@ class RecorderNode:
     def _received(self, topic, type_name, stamped, data, info):
         wall = time.monotonic_ns()
         source = info['source_timestamp']
+        stamp = stamp_of(data) if stamped else None
         if topic == self.time_base:
-            released = self.times.time_base(source, stamp_of(data), wall)
+            released = self.times.time_base(source, stamp, wall)
         elif stamped:
             released = []
         else:
             released = self.times.unstamped(source, (topic, type_name, data), wall)
         if stamped and topic in self.recorded:
-            self._write(topic, type_name, data, stamp_of(data))
+            self._write(topic, type_name, data, stamp)
         self._write_released(released)
 
     def _write(self, topic, type_name, data, log_time):
@@ -196,10 +193,6 @@ def _parser():
                '-p overwrite:=true (docs/logs.md)')
 
 
-def _fail(reason):
-    print(f'{NODE_NAME}: {reason}', file=sys.stderr)
-    return EXIT_BAD_INPUT
-
 
 def record(node, stop):
     """Create the bag and record until SIGINT or SIGTERM; the exit code."""
@@ -215,16 +208,17 @@ def record(node, stop):
     value = {n: node.get_parameter(n).value for n in (
         'output', 'overwrite', 'topics', 'queue_depth', 'chunk_size', 'compression')}
     if not value['output']:
-        return _fail('no output bag: pass --ros-args -p output:=DIR')
+        return refuse(NODE_NAME, 'no output bag: pass --ros-args -p output:=DIR')
     if value['compression'] not in ('zstd', 'lz4', 'none'):
-        return _fail(f'compression = {value["compression"]!r}: expected zstd, lz4 or none')
+        return refuse(NODE_NAME, f'compression = {value["compression"]!r}: expected zstd, lz4 '
+                                 'or none')
     try:
         writer = BagWriter(value['output'], overwrite=value['overwrite'],
                            chunk_size=value['chunk_size'], compression=value['compression'])
     except BagExistsError as error:
-        return _fail(f'{error} (-p overwrite:=true replaces a bag)')
+        return refuse(NODE_NAME, f'{error} (-p overwrite:=true replaces a bag)')
     except OSError as error:
-        return _fail(error)
+        return refuse(NODE_NAME, error)
     recorder = RecorderNode(node, writer, list(value['topics']), value['queue_depth'])
     executor = SingleThreadedExecutor()
     executor.add_node(node)

@@ -15,10 +15,9 @@ import time
 
 from ..control.supervision import StopRequest
 from ..ros_env import ensure_ament_prefix
-from .sim import split_ros_args
+from .command_line import refuse, split_ros_args
 
 NODE_NAME = 'replay'
-EXIT_BAD_INPUT = 2
 CLOCK_TOPIC = '/clock'
 MIN_DEPTH = 100             # publisher history: enough for reliable 100 Hz topics
 ACK_TIMEOUT = 4.0           # s wall for acknowledgements (Fast DDS heartbeats come every 3 s)
@@ -41,19 +40,11 @@ def _parser():
 
 def _qos(profiles):
     """The publisher QoS of a topic's recorded offered profiles (rosbag2 v9 dicts)."""
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from ..ros.topics import Qos
     first = profiles[0] if profiles else {}
-    return QoSProfile(
-        depth=max(int(first.get('depth', 0) or 0), MIN_DEPTH),
-        reliability=ReliabilityPolicy.BEST_EFFORT if first.get('reliability') == 'best_effort'
-        else ReliabilityPolicy.RELIABLE,
-        durability=DurabilityPolicy.TRANSIENT_LOCAL
-        if first.get('durability') == 'transient_local' else DurabilityPolicy.VOLATILE)
-
-
-def _fail(reason):
-    print(f'{NODE_NAME}: {reason}', file=sys.stderr)
-    return EXIT_BAD_INPUT
+    return Qos(reliable=first.get('reliability') != 'best_effort',
+               transient_local=first.get('durability') == 'transient_local',
+               depth=max(int(first.get('depth', 0) or 0), MIN_DEPTH)).profile()
 
 
 def _wait_until(target, stop):
@@ -77,7 +68,7 @@ def play(node, bag, topics, args, stop):
         publishers = {t: node.create_publisher(message_class(recorded[t].type_name), t,
                                                _qos(recorded[t].qos_profiles)) for t in topics}
     except DefinitionNotFoundError as error:
-        return _fail(error)
+        return refuse(NODE_NAME, error)
     clock_pub = None
     if not args.no_clock:
         from rosgraph_msgs.msg import Clock
@@ -110,13 +101,13 @@ def main(argv=None):
     own, ros = split_ros_args(argv)
     args = _parser().parse_args(own)
     if not args.rate > 0.0:
-        return _fail(f'--rate {args.rate:g}: must be positive')
+        return refuse(NODE_NAME, f'--rate {args.rate:g}: must be positive')
     ensure_ament_prefix()
     from ..logs.bag_reader import Bag, BagError
     try:
         bag = Bag(args.bag)
     except BagError as error:
-        return _fail(error)
+        return refuse(NODE_NAME, error)
     if bag.damage:
         print(f'{NODE_NAME}: warning: {bag.damage}; replaying the readable part',
               file=sys.stderr)
@@ -124,7 +115,8 @@ def main(argv=None):
     topics = args.topics or [t for t in recorded if args.no_clock or t != CLOCK_TOPIC]
     missing = [t for t in topics if t not in recorded]
     if missing:
-        return _fail(f'{missing[0]}: not in the bag (it has {", ".join(sorted(recorded))})')
+        return refuse(NODE_NAME, f'{missing[0]}: not in the bag (it has '
+                                 f'{", ".join(sorted(recorded))})')
     import rclpy
     from rclpy.signals import SignalHandlerOptions
     rclpy.init(args=[NODE_NAME, *ros], signal_handler_options=SignalHandlerOptions.NO)
@@ -134,7 +126,7 @@ def main(argv=None):
         node = rclpy.create_node(NODE_NAME)
         return play(node, bag, topics, args, stop)
     except BagError as error:
-        return _fail(f'{error}; stopped after the readable part')
+        return refuse(NODE_NAME, f'{error}; stopped after the readable part')
     finally:
         if node is not None:
             node.destroy_node()

@@ -12,24 +12,7 @@ import sys
 
 from ..params import ParameterError
 from ..ros_env import ensure_ament_prefix
-
-#: exit code for a refused start-up configuration
-EXIT_BAD_PARAMETER = 2
-
-
-def split_ros_args(argv):
-    """(own, ros): the arguments outside and inside ``--ros-args ... [--]`` blocks."""
-    own, ros, inside = [], [], False
-    for arg in argv:
-        if arg == '--ros-args':
-            inside = True
-            ros.append(arg)
-        elif inside and arg == '--':
-            inside = False
-            ros.append(arg)
-        else:
-            (ros if inside else own).append(arg)
-    return own, ros
+from .command_line import refuse, split_ros_args
 
 
 def _parser():
@@ -38,11 +21,6 @@ def _parser():
         epilog='ROS arguments follow --ros-args, e.g. --ros-args --params-file '
                'shirase_ii.yaml -p ice.thickness:=4.0 -p sim.real_time_factor:=0')
     return parser
-
-
-def _fail(reason):
-    print(f'sim: {" ".join(str(reason).split())}', file=sys.stderr)
-    return EXIT_BAD_PARAMETER
 
 
 def run(argv):
@@ -60,13 +38,13 @@ def run(argv):
     try:
         rclpy.init(args=args)
     except rclpy_implementation.RCLError as error:
-        return _fail(str(error).split('\n')[0])
+        return refuse('sim', str(error).split('\n')[0])
     node = None
     try:
         node = SimNode()
         rclpy.spin(node)
     except (ParameterError, ParameterException) as error:
-        return _fail(error)
+        return refuse('sim', error)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except rclpy_implementation.RCLError:

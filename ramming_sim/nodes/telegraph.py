@@ -27,11 +27,10 @@ from ..control.telegraph import (
     parse_order,
     thrust_table,
 )
-from .sim import split_ros_args
+from .command_line import refuse, split_ros_args
 from .stoppable import run_stoppable
 
 NODE_NAME = 'telegraph'
-EXIT_BAD_PARAMETER = 2
 SPIN_TIMEOUT = 0.05         # s wall
 FINAL_WAIT = 0.5            # s wall, for the stop order to leave before the node goes
 THRUST_RANGE = 1.0e8        # N, magnitude allowed in the table
@@ -136,5 +135,4 @@ def main(argv=None):
     try:
         return run_stoppable(NODE_NAME, argv, TelegraphNode, _take_orders)
     except ValueError as error:
-        print(f'telegraph: {error}', file=sys.stderr)
-        return EXIT_BAD_PARAMETER
+        return refuse(NODE_NAME, error)
