@@ -3,10 +3,11 @@ PYTHON ?= python3.11
 VENV := .venv
 STAMP := $(VENV)/.stamp
 DEPS_STAMP := $(VENV)/.requirements.stamp
+KERNELS_STAMP := $(VENV)/.kernels.stamp
 
 .PHONY: venv run test lint bench clean
 
-venv: $(STAMP)
+venv: $(KERNELS_STAMP)
 
 # Re-run pip only when the pins change.
 $(DEPS_STAMP): requirements.txt
@@ -17,6 +18,12 @@ $(DEPS_STAMP): requirements.txt
 # Editable: code changes need no reinstall, only package metadata changes do.
 $(STAMP): $(DEPS_STAMP) setup.py setup.cfg
 	$(VENV)/bin/python -m pip install --no-build-isolation -e .
+	touch $@
+
+# numba compiles the physics core here (about 15 s), not in the first run; again
+# whenever a core source changes.
+$(KERNELS_STAMP): $(STAMP) $(wildcard ramming_sim/core/*.py)
+	$(VENV)/bin/python -m ramming_sim.core.precompile
 	touch $@
 
 run: venv
@@ -38,5 +45,5 @@ bench: venv
 	$(VENV)/bin/python bench/bench_ram.py
 
 clean:
-	rm -rf build install log .pytest_cache .ruff_cache *.egg-info bench/out
+	rm -rf build install log .pytest_cache .ruff_cache *.egg-info bench/out $(KERNELS_STAMP)
 	find . -name __pycache__ -not -path './$(VENV)/*' -prune -exec rm -rf {} +

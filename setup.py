@@ -1,10 +1,35 @@
 """Build script for the ramming_sim ament_python package (used by colcon and pip)."""
 
 from glob import glob
+import os
+import subprocess
+import sys
 
 from setuptools import find_packages, setup
+from setuptools.command.install import install
 
 PACKAGE = 'ramming_sim'
+
+
+class InstallWithKernels(install):
+    """``install``, then numba's compile of the physics core into the installed copy's cache.
+
+    colcon builds an ament_python package with ``setup.py install``, so after
+    ``colcon build`` the first ``ros2 run ramming_sim sim`` loads the kernels
+    instead of compiling them (about 15 s). A staged install (``--root``:
+    wheels, distribution packages) runs elsewhere, maybe on another CPU, and
+    compiles at its first run.
+    """
+
+    def run(self):
+        super().run()
+        if self.root:
+            return
+        path = os.pathsep.join([self.install_lib, *filter(None, [os.environ.get('PYTHONPATH')])])
+        # run from install_lib: ``-m`` puts the working directory, the source tree, first
+        subprocess.run([sys.executable, '-m', PACKAGE + '.core.precompile'], check=True,
+                       cwd=self.install_lib, env={**os.environ, 'PYTHONPATH': path})
+
 
 setup(
     name=PACKAGE,
@@ -19,6 +44,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=True,
+    cmdclass={'install': InstallWithKernels},
     maintainer='ramming_sim developers',
     maintainer_email='dev@ramming-sim.org',
     description='Icebreaker ramming simulation in thick ice, with ROS 2 nodes and a batch CLI.',

@@ -45,3 +45,33 @@ def test_core_does_not_import_rclpy():
     )
     result = subprocess.run([sys.executable, '-c', code], cwd=CHECKOUT, timeout=300)
     assert result.returncode == 0
+
+
+#: modules that cost a start-up and only some commands need
+HEAVY = ('matplotlib', 'distributed', 'dask', 'rclpy', 'numba', 'mcap')
+
+
+def imported_by(module, argv):
+    """The HEAVY modules in ``sys.modules`` after ``module.main(argv)``, in a fresh process."""
+    code = (f'import importlib, sys\n'
+            f'try:\n    importlib.import_module({module!r}).main({argv!r})\n'
+            f'except SystemExit:\n    pass\n'
+            f'print(" ".join(m for m in {HEAVY!r} if m in sys.modules))\n')
+    result = subprocess.run([sys.executable, '-c', code], cwd=CHECKOUT, capture_output=True,
+                            text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    return result.stdout.split('\n')[-2].split()
+
+
+@pytest.mark.parametrize('node', ['sim', 'autopilot', 'telegraph', 'recorder', 'replay'])
+def test_a_nodes_help_imports_neither_ros_nor_the_core(node):
+    assert imported_by(f'ramming_sim.nodes.{node}', ['--help']) == []
+
+
+def test_the_batch_tools_help_imports_no_command():
+    assert imported_by('ramming_sim.cli.main', ['--help']) == []
+
+
+def test_a_campaign_imports_the_core_only():
+    argv = ['campaign', '--thickness', '4.5', '--rams', '1', '--json']
+    assert imported_by('ramming_sim.cli.main', argv) == ['numba']

@@ -5,13 +5,18 @@ the PyPI wheels' prefix has none, so, like a user with ROS sourced, the shell ex
 AMENT_PREFIX_PATH for the venv prefix first.
 """
 
+import json
 import os
+from pathlib import Path
 import shlex
+import shutil
 import subprocess
 import sys
 
 from package_facts import CHECKOUT, EXECUTABLES
 import pytest
+
+from ramming_sim.core.kernel_cache import NOTICE, STAMP
 
 pytestmark = pytest.mark.slow
 
@@ -84,3 +89,59 @@ def test_every_module_is_installed(prefix):
     missing = [str(path.relative_to(CHECKOUT)) for path in (CHECKOUT / 'ramming_sim').rglob('*.py')
                if not os.path.isfile(os.path.join(site, path.relative_to(CHECKOUT)))]
     assert not missing, f'not installed (missing __init__.py?): {missing}'
+
+
+COMPILING = NOTICE.split(' (')[0]
+PYTHON_DIR = Path('lib', f'python{sys.version_info[0]}.{sys.version_info[1]}', 'site-packages')
+
+
+def campaign(prefix, env=(), wrap=()):
+    """``ramming-sim campaign`` of one ram from the install at ``prefix``; (result, stderr)."""
+    prefix = Path(prefix)
+    command = [*wrap, sys.executable, '-m', 'ramming_sim.cli.main', 'campaign', '--rams', '1',
+               '--json', '--config', str(prefix / 'share/ramming_sim/config/shirase_ii.yaml')]
+    environment = {k: v for k, v in os.environ.items() if k != 'NUMBA_CACHE_DIR'}
+    environment.update(PYTHONPATH=str(prefix / PYTHON_DIR), **dict(env))
+    # not in the checkout, which -m would import instead of the install
+    result = subprocess.run(command, capture_output=True, text=True, timeout=600,
+                            cwd=prefix.parent, env=environment)
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout), result.stderr
+
+
+def read_only(path):
+    """A command prefix that runs a command with ``path`` read-only.
+
+    root may write anywhere, so for root a read-only bind mount in a mount
+    namespace of its own; for anyone else, no write permission.
+    """
+    if os.geteuid() == 0:
+        return ['unshare', '-m', 'sh', '-c',
+                'mount --bind "$0" "$0" && mount -o remount,bind,ro "$0" && exec "$@"', str(path)]
+    for item in [path, *path.rglob('*')]:
+        item.chmod(item.stat().st_mode & ~0o222)
+    return []
+
+
+def test_the_build_compiles_the_kernels_into_the_install(prefix):
+    """colcon build runs setup.py install, which compiles the core into the install's cache."""
+    cache = Path(prefix, PYTHON_DIR, 'ramming_sim', 'core', '__pycache__')
+    assert (cache / STAMP).is_file()
+    assert list(cache.glob('step.run_steps-*.nbi'))
+    _, stderr = campaign(prefix)
+    assert COMPILING not in stderr
+
+
+def test_a_moved_install_keeps_its_kernels_and_a_read_only_one_compiles_once(prefix, tmp_path):
+    """A read-only install falls back to a per-user cache: one compile, announced, then loads."""
+    moved = tmp_path / 'prefix'
+    shutil.copytree(prefix, moved, symlinks=True)
+    expected, stderr = campaign(moved)
+    assert COMPILING not in stderr                  # numba's stamps are content hashes
+    user_cache = {'XDG_CACHE_HOME': str(tmp_path / 'cache')}
+    wrap = read_only(moved)
+    results = [campaign(moved, user_cache, wrap) for _ in range(2)]
+    assert [stderr.count(COMPILING) for _, stderr in results] == [1, 0]
+    assert all(result == expected for result, _ in results)
+    caches = list((tmp_path / 'cache' / 'numba').glob('core_*'))
+    assert len(caches) == 1 and (caches[0] / STAMP).is_file()

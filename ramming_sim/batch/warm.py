@@ -1,13 +1,12 @@
 """Preloaded by the local pool's forkserver: the compiled kernels, loaded once.
 
-Importing this module runs one step of a default scenario, which loads every
-kernel from numba's on-disk cache (or compiles it). The forkserver imports
-it before forking any worker, so each worker starts with the kernels in
-memory instead of loading them again: worker start-up falls from about a
-second (interpreter, numpy, numba, cache) to a fork.
+Importing this module loads every kernel from numba's on-disk cache (or
+compiles it). The forkserver imports it before forking any worker, so each
+worker starts with the kernels in memory instead of loading them again:
+worker start-up falls from about a second (interpreter, numpy, numba,
+cache) to a fork.
 """
 
-from ..core.simulator import Simulator
-from ..params import Scenario
+from ..core.precompile import compile_kernels
 
-Simulator(Scenario()).advance(1, 0.0)
+compile_kernels()

@@ -1,15 +1,15 @@
 """``ramming-sim``: one command with a subcommand per batch task.
 
 Each subcommand lives in its own module ``ramming_sim.cli.<name>`` with
-``add_arguments(parser)`` and ``run(args) -> exit code``. Parameter errors
-exit with code 2 and a one-line reason, never a traceback.
+``add_arguments(parser)`` and ``run(args) -> exit code``. Only the module
+of the command given is imported (the others pull in matplotlib, dask,
+rclpy or the compiled core), so ``--help`` and each command start fast.
+Parameter errors exit with code 2 and a one-line reason, never a traceback.
 """
 
 import argparse
 import importlib
 import sys
-
-from ..params import ParameterError
 
 #: subcommand name -> one-line help
 COMMANDS = {
@@ -25,21 +25,26 @@ def _module(name):
     return importlib.import_module(f'{__package__}.{name}')
 
 
-def build_parser():
+def build_parser(command=None):
+    """The parser of every command name, with the arguments of ``command`` only."""
     parser = argparse.ArgumentParser(prog='ramming-sim', description=__doc__.split('\n')[0])
     subparsers = parser.add_subparsers(dest='command', metavar='COMMAND')
     for name, help_text in COMMANDS.items():
         sub = subparsers.add_parser(name, help=help_text, description=help_text)
-        _module(name).add_arguments(sub)
+        if name == command:
+            _module(name).add_arguments(sub)
     return parser
 
 
 def main(argv=None):
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else argv
+    # the top-level parser has no option with a value: the first word is the command
+    parser = build_parser(next((arg for arg in argv if not arg.startswith('-')), None))
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()
         return 0
+    from ..params import ParameterError
     try:
         return _module(args.command).run(args)
     except ParameterError as error:

@@ -13,32 +13,13 @@ the context is still alive to publish that last command.
 """
 
 import argparse
-import math
 import sys
-import time
 
-from geometry_msgs.msg import WrenchStamped
-from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-from rclpy.executors import SingleThreadedExecutor
-from rclpy.node import Node
-from std_msgs.msg import Float64, String
-
-from ..control.autopilot import DONE, Autopilot, AutopilotSettings
-from ..control.samples import SamplePairer, odom_vx, rep103_pitch, stamp_ns
-from ..control.supervision import RateMeter, Watchdog
-from ..ros.topics import Qos
+from ..control.autopilot import AutopilotSettings
 from .command_line import split_ros_args
 from .stoppable import run_stoppable
 
 NODE_NAME = 'autopilot'
-EXIT_LINK_LOST = 3
-#: reliable, deep enough for 10 s of 100 Hz samples while the node is busy
-SAMPLE_QOS = Qos(depth=1000).profile()
-PHASE_QOS = Qos(transient_local=True, depth=1).profile()
-#: wall seconds to wait for the sim to report the final 0 N applied
-STOP_CONFIRM_TIMEOUT = 1.0
-SPIN_TIMEOUT = 0.05     # s wall
 
 _DEFAULTS = AutopilotSettings()
 #: name -> (default, description, unit, low, high); doubles unless the default is an int
@@ -69,148 +50,6 @@ PARAMETERS = {
 }
 
 
-def _descriptor(name, default, description, unit, low, high):
-    text = f'{description} [{unit}], range [{low:g}, {high:g}]'
-    if isinstance(default, int):
-        return ParameterDescriptor(name=name, description=text, integer_range=[
-            IntegerRange(from_value=low, to_value=high, step=1)])
-    return ParameterDescriptor(name=name, description=text, floating_point_range=[
-        FloatingPointRange(from_value=low, to_value=high, step=0.0)])
-
-
-class AutopilotNode(Node):
-    """Adapter between the sim's topics and an :class:`Autopilot`."""
-
-    def __init__(self):
-        super().__init__(NODE_NAME)
-        values = {name: self.declare_parameter(name, spec[0], _descriptor(name, *spec)).value
-                  for name, spec in PARAMETERS.items()}
-        self.values = values
-        self.pilot = Autopilot(AutopilotSettings(
-            ahead_thrust=values['ahead_thrust'], astern_thrust=values['astern_thrust'],
-            backing_distance=values['backing_distance'], rams=values['rams'],
-            stop_speed=values['stop_speed'], stop_duration=values['stop_duration'],
-            ram_time_limit=values['ram_time_limit'],
-            bow_offset=(values['bow_offset_x'], values['bow_offset_z'])))
-        self.pairer = SamplePairer()
-        self.watchdog = Watchdog(values['odom_timeout'])
-        self.meter = RateMeter()
-        self.samples = 0
-        self.first_time = math.nan   # s, stamp of the first paired sample
-        self.sim_time = 0.0
-        self.stopped = False        # set by stop_ship: samples no longer steer
-        self.sent = None            # (thrust N, wall s) of the last command
-        self.next_progress = time.monotonic()
-        self.thrust_pub = self.create_publisher(Float64, 'thrust_cmd', 10)
-        self.phase_pub = self.create_publisher(String, '~/phase', PHASE_QOS)
-        self.create_subscription(Odometry, 'odom', self._on_odom, SAMPLE_QOS)
-        self.create_subscription(WrenchStamped, 'ice_force', self._on_ice, SAMPLE_QOS)
-        self.phase_pub.publish(String(data=self.pilot.phase))
-        self.get_logger().info(
-            f'ready: {values["rams"] or "unlimited"} rams, ahead {values["ahead_thrust"]:g} N, '
-            f'astern {values["astern_thrust"]:g} N, backing distance '
-            f'{values["backing_distance"]:g} m')
-
-    @property
-    def finished(self):
-        return self.pilot.phase == DONE
-
-    def link_lost(self, wall):
-        return self.watchdog.expired(wall)
-
-    # --- samples ------------------------------------------------------------------------
-    def _on_odom(self, msg):
-        self.watchdog.feed(time.monotonic())
-        q = msg.pose.pose.orientation
-        pitch = rep103_pitch(q.x, q.y, q.z, q.w)
-        v = msg.twist.twist.linear
-        self._take(self.pairer.odom(stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec),
-                                    msg.pose.pose.position.x, pitch, odom_vx(v.x, v.z, pitch)))
-
-    def _on_ice(self, msg):
-        f = msg.wrench.force
-        self._take(self.pairer.ice(stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec),
-                                   f.x != 0.0 or f.y != 0.0 or f.z != 0.0))
-
-    def _take(self, samples):
-        if self.stopped:
-            return
-        for sample in samples:
-            phase = self.pilot.phase
-            summary = self.pilot.update(sample)
-            self.samples += 1
-            if self.samples == 1:
-                self.first_time = sample.time
-            self.sim_time = sample.time
-            if summary is not None:
-                self.get_logger().info(summary.line())
-            if self.pilot.phase != phase:
-                self.phase_pub.publish(String(data=self.pilot.phase))
-        if samples:
-            self.command(time.monotonic())
-
-    # --- outputs ------------------------------------------------------------------------
-    def command(self, wall, force=False):
-        """Publish the pilot's thrust if it changed, or every command_period, or if forced."""
-        thrust = self.pilot.thrust
-        if (force or self.sent is None or self.sent[0] != thrust
-                or wall - self.sent[1] >= self.values['command_period']):
-            self.thrust_pub.publish(Float64(data=thrust))
-            self.sent = (thrust, wall)
-
-    def progress(self, wall):
-        """Log the progress line every progress_period of wall time."""
-        if wall < self.next_progress:
-            return
-        self.next_progress = wall + self.values['progress_period']
-        factor = self.meter.measure(wall, self.sim_time)
-        rams = self.values['rams']
-        self.get_logger().info(
-            f'progress: ram {self.pilot.current_ram} of {rams or "unlimited"}, '
-            f'{self.pilot.phase}, simulated time {self.sim_time:.1f} s, '
-            f'real-time factor {factor:.1f}')
-
-    def stop_ship(self, executor, reason):
-        """Command 0 thrust until the sim reports 0 N applied on ``thrust`` (or a timeout)."""
-        self.stopped = True
-        self.pilot.thrust = 0.0
-        applied = []
-        self.create_subscription(Float64, 'thrust', lambda msg: applied.append(msg.data),
-                                 SAMPLE_QOS)
-        end = time.monotonic() + STOP_CONFIRM_TIMEOUT
-        self.command(time.monotonic(), force=True)
-        while not (applied and applied[-1] == 0.0) and time.monotonic() < end:
-            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
-            self.command(time.monotonic())
-        confirmed = 'applied' if applied and applied[-1] == 0.0 else 'not confirmed by the sim'
-        self.get_logger().info(
-            f'stopped ({reason}): thrust_cmd 0 N sent, {confirmed}; '
-            f'{self.pilot.rams_done} rams, {self.samples} samples from '
-            f'{self.first_time:.2f} s, {self.pairer.missed} odom missed, '
-            f'{self.pairer.dropped} unpaired')
-
-
-def run(node, stop):
-    """Spin until done, stopped or odom is lost; stop the ship; return the exit code."""
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    while True:
-        wall = time.monotonic()
-        if stop.requested:
-            node.stop_ship(executor, stop.signal_name)
-            return 0
-        if node.finished:
-            node.stop_ship(executor, 'done')
-            return 0
-        if node.link_lost(wall):
-            node.get_logger().error(f'odom silent for {node.values["odom_timeout"]:g} s')
-            node.stop_ship(executor, 'odom lost')
-            return EXIT_LINK_LOST
-        node.command(wall)
-        node.progress(wall)
-        executor.spin_once(timeout_sec=SPIN_TIMEOUT)
-
-
 def _parser():
     names = ', '.join(PARAMETERS)
     return argparse.ArgumentParser(
@@ -223,4 +62,5 @@ def main(argv=None):
     """Entry point of ``ros2 run ramming_sim autopilot``: --help needs no ROS."""
     argv = sys.argv[1:] if argv is None else argv
     _parser().parse_args(split_ros_args(argv)[0])
+    from .autopilot_node import AutopilotNode, run
     return run_stoppable(NODE_NAME, argv, AutopilotNode, run)
