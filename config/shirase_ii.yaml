@@ -1,6 +1,8 @@
 # Shirase II in plate ice: the single scenario file of ramming_sim.
 # Read by the sim node (--ros-args --params-file) and by `ramming-sim campaign`.
 # Units are SI unless a name says otherwise; see docs/model.md for each choice.
+# The modelling choices (ship.contact_width, ice.capacity_rate) come from the model
+# preset (`model:` below the node, or `--model`; default paper) unless set here.
 /**/ramming_sim:
   ros__parameters:
     ship:
@@ -17,7 +19,7 @@
       heave_damping_ratio: 0.1     # fraction of critical
       pitch_damping_ratio: 0.1     # fraction of critical
       resistance_coefficient: 1460.0   # N s^2/m^2 per m breadth: 1250 kN at 10.75 kt
-      bow_loaded_width: 3.0        # m, contact width of the stem at failure, docs/model.md
+      waterline_entrance_angle_deg: 30.0   # deg, half-angle of the bow waterlines at the stem
     ice:
       thickness: 4.0               # m
       density: 916.0               # kg/m^3

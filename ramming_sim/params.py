@@ -87,11 +87,14 @@ class ShipParams(_Validated):
     resistance_coefficient: float = _p(0.0, 0.0, 1.0e5, 'N s^2/m^2 per m of breadth',
                                        "open-water resistance R = c v|v| (0 = the paper's "
                                        'no-resistance assumption)', low_open=False)
-    bow_loaded_width: float = _p(3.0, 0.1, 100.0, 'm',
-                                 'width of ice loaded by the bow near the stem; the 2D '
-                                 'vertical force per metre times this width is compared '
-                                 'with the bearing force P (Eq. 4)')
-
+    waterline_entrance_angle_deg: float = _p(
+        30.0, 5.0, 89.0, 'deg',
+        'half-angle of the waterlines at the stem; with a parabolic waterline it sets the '
+        'entrance length B / tan(angle) over which the bow widens to the full breadth')
+    contact_width: float = _p(0.0, 0.0, 1.0, '1',
+                              'which breadth carries the 2D contact force: 1 = the waterline '
+                              "breadth of the bow at each contact column (3D-consistent), 0 = "
+                              "the whole breadth (the paper's strip)", low_open=False)
 
 @dataclass(frozen=True)
 class IceParams(_Validated):
@@ -109,6 +112,10 @@ class IceParams(_Validated):
                             low_open=False)
     drag_coefficient: float = _p(0.5, 0.0, 10.0, '1', 'floe drag coefficient C_D (Eq. 7)',
                                  low_open=False)
+    capacity_rate: float = _p(1.5, 0.0, 10.0, '1',
+                              'rate effect on the bearing capacity: P times 1 + c |v_n|^0.4 '
+                              '(v_n in m/s, c = 1.5 in the Aalto level-ice code, 0 = none)',
+                              low_open=False)
 
 
 @dataclass(frozen=True)
@@ -150,6 +157,19 @@ class SimParams(_Validated):
     max_floes: float = _p(24, 1, 1000, '1', 'most floes alive at once (oldest retired first)')
     floe_retire_distance: float = _p(150.0, 1.0, 1.0e4, 'm',
                                      'floes farther than this from the ship are retired')
+
+
+#: the constant thrust of a ram in the batch tools, kN per m of breadth (Shirase II's
+#: largest thrust, 1.6 MN, is 57 kN/m)
+RAM_THRUST = Limit(0.0, 200.0, 'kN per m of breadth', 'constant thrust of a ram', low_open=False)
+
+
+def check_ram_thrust(value, name='thrust'):
+    """``value`` (kN/m) if it is a finite thrust within :data:`RAM_THRUST`, else ParameterError."""
+    if not math.isfinite(value) or not RAM_THRUST.admits(value):
+        raise ParameterError(f'{name} = {value!r} is outside the allowed range '
+                             f'{RAM_THRUST.text()} {RAM_THRUST.unit} ({RAM_THRUST.description})')
+    return value
 
 
 GROUPS = {'ship': ShipParams, 'ice': IceParams, 'water': WaterParams, 'sim': SimParams}

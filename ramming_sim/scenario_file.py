@@ -17,6 +17,7 @@ import os
 
 import yaml
 
+from .models import DEFAULT_MODEL, preset
 from .params import ParameterError, Scenario, names
 
 NODE_NAME = 'ramming_sim'
@@ -55,16 +56,21 @@ def split_parameters(flat):
             {k: v for k, v in flat.items() if k not in physics})
 
 
-def load_scenario(path=None, overrides=None, allowed_extra=()):
-    """A :class:`Scenario` from a scenario file plus dotted overrides.
+def load_scenario(path=None, overrides=None, allowed_extra=(), model=None):
+    """A :class:`Scenario` from a model preset, a scenario file and dotted overrides.
 
-    Keys that are neither physics parameters nor in ``allowed_extra`` are
-    refused, naming the key.
+    The preset is ``model``, else the file's ``model:`` key, else the default
+    (:mod:`ramming_sim.models`); the file's values and then ``overrides``
+    take precedence over it. Keys that are neither physics parameters, nor
+    ``model``, nor in ``allowed_extra`` are refused, naming the key.
     """
     flat = read_parameters(path or DEFAULT_FILE)
+    file_model = flat.pop('model', None)
     physics, extra = split_parameters(flat)
     unknown = sorted(set(extra) - set(allowed_extra))
     if unknown:
         raise ParameterError(f'{unknown[0]}: unknown parameter in {path or DEFAULT_FILE}')
-    physics.update(overrides or {})
-    return Scenario().with_values(physics)
+    values = preset(model or file_model or DEFAULT_MODEL)
+    values.update(physics)
+    values.update(overrides or {})
+    return Scenario().with_values(values)

@@ -25,8 +25,11 @@ from ramming_sim.core.ram import RamEnd, bow_x
 from ramming_sim.params import Scenario
 from ramming_sim.ros import messages
 
+#: a plate ten times as strong as Table 2's holds, so every ram slides up, stops and slides
+#: back: the ram cycle under test (the paper model in Table 2's ice breaks floe after floe)
 SCENARIO = Scenario().with_values({'ice.thickness': 4.0, 'sim.initial_speed': 0.0,
-                                   'ship.resistance_coefficient': 1460.0})
+                                   'ship.resistance_coefficient': 1460.0,
+                                   'ice.flexural_strength': 5.0e6})
 STEPS = 20      # 0.01 s samples at dt = 0.5 ms, as the sim node publishes
 
 

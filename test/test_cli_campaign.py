@@ -7,6 +7,8 @@ import sys
 
 import pytest
 
+from ramming_sim.core.ledger import EVENT_KINDS
+
 CLI = [sys.executable, '-m', 'ramming_sim.cli.main']
 QUICK = ['campaign', '--thickness', '4.5', '--thrust', '40', '--rams', '2', '--json']
 
@@ -31,6 +33,14 @@ def test_campaign_json_has_the_documented_fields():
         second['arrival_point_m'] - first['arrival_point_m'], abs=1e-3)
     assert result['avg_penetration_m'] == second['penetration_m']
     assert first['max_pitch_deg'] > 0  # bow-up positive, as the paper reports it
+    for ram in result['rams']:
+        events = ram['events']
+        assert all(set(e) == {'t_s', 'kind', 'x_m'} for e in events)
+        assert [e['t_s'] for e in events] == sorted(e['t_s'] for e in events)
+        kinds = [e['kind'] for e in events]
+        assert set(kinds) <= set(EVENT_KINDS) and kinds[-1] == 'ram_end'
+        assert kinds.count('bending_failure') == ram['floes_broken']
+        assert kinds.count('max_pitch') == kinds.count('first_contact') == 1
 
 
 def test_same_input_gives_byte_identical_json_in_two_processes():
@@ -60,6 +70,10 @@ def test_history_csv_has_the_time_history(tmp_path):
     (['--sim-dt', '0'], 'sim.dt'),
     (['--water-density', '-5'], 'water.density'),
     (['--set', 'ice.colour=3'], 'ice.colour'),
+    (['--thrust', 'nan'], '--thrust'),
+    (['--thrust', '1e12'], '--thrust'),
+    (['--thrust', '-5'], '--thrust'),
+    (['--model', 'nope'], '--model'),
 ])
 def test_non_physical_values_are_refused_naming_the_field(args, field):
     done = _run(['campaign', '--rams', '1'] + args)

@@ -8,9 +8,9 @@ from ramming_sim.core import Simulator
 from ramming_sim.params import Scenario
 
 
-def _stem_in_corner(depth, vx=1.0):
+def _stem_in_corner(depth, vx=1.0, **values):
     """A level ship whose stem has crossed the ice corner by ``depth`` (m), moving ahead."""
-    sim = Simulator(Scenario().with_values({'ice.thickness': 3.0}))
+    sim = Simulator(Scenario().with_values({'ice.thickness': 3.0, **values}))
     sim.place_ship_for_ram(speed=vx, gap=-depth)
     return sim
 
@@ -42,7 +42,7 @@ def test_crushed_length_is_the_hull_line_across_the_ice_corner():
 
 
 def test_crushing_consumes_the_ice_and_leaves_a_seat():
-    sim = _stem_in_corner(0.6)
+    sim = _stem_in_corner(0.6, **{'ice.flexural_strength': 1e7})   # a plate that holds
     top = sim.data.plate[1]
     sim.advance(1, 0.0)
     columns = sim.data.columns
@@ -59,3 +59,35 @@ def test_no_crushing_force_when_the_hull_moves_away():
     sim.advance(1, 0.0)
     assert sim.sample.contact[1] == 0.0
     assert sim.sample.touching
+
+
+def test_the_plate_takes_the_force_the_ship_feels():
+    """Newton's third law: the plate's load is the whole ship's vertical force from it."""
+    for width in (0.0, 1.0):
+        sim = _stem_in_corner(0.8, **{'ship.contact_width': width})
+        sim.advance(1, 0.0)
+        s = sim.sample
+        assert s.plate_load > 0
+        assert s.plate_load == pytest.approx(28.0 * (s.contact[1] + s.friction[1]), rel=1e-12)
+
+
+def test_strip_contact_spans_the_whole_breadth():
+    sim = _stem_in_corner(0.8, **{'ship.contact_width': 0.0})
+    sim.advance(1, 0.0)
+    assert sim.sample.contact_width == 28.0
+
+
+def test_waterline_contact_carries_sigma_c_times_the_planform_area():
+    """Each column over the breadth of the bow at the ice top: F_z = sigma_c * int b(s) ds.
+
+    A parabolic waterline b(s) = B (2 s / L - s^2 / L^2), L = B / tan(30 deg),
+    over the crushed corner of depth d: int_0^d b = B (d^2 / L - d^3 / (3 L^2)).
+    """
+    breadth, entrance = 28.0, 28.0 / math.tan(math.radians(30.0))
+    for depth in (0.5, 1.0, 2.0):
+        sim = _stem_in_corner(depth, **{'ship.contact_width': 1.0})
+        sim.advance(1, 0.0)
+        area = breadth * (depth ** 2 / entrance - depth ** 3 / (3 * entrance ** 2))
+        assert breadth * sim.sample.contact[1] == pytest.approx(0.7e6 * area, rel=0.08), depth
+        width = breadth * (2 * depth / entrance - (depth / entrance) ** 2)
+        assert sim.sample.contact_width == pytest.approx(width, rel=0.05)

@@ -30,3 +30,68 @@ def test_breaking_length_is_pi_over_four_root_two_lc():
 
 def test_freeboard_of_floating_plate():
     assert freeboard(4.5, 916.0, 1010.0) == pytest.approx(4.5 * 94.0 / 1010.0)
+
+
+def _beam_edge_moment(n=6001, length=12.0):
+    """Largest |M| / (Q / lambda) of a semi-infinite beam on a Winkler foundation, end load Q.
+
+    Finite differences of EI w'''' + k w = 0 with lambda = 1 (EI = 1, k = 4), a free
+    end loaded by a unit shear force (M = 0, V = 1), the far end clamped at rest.
+    """
+    import numpy as np
+    h = length / (n - 1)
+    a = np.zeros((n, n))
+    b = np.zeros(n)
+    for i in range(n):
+        row = np.zeros(n + 4)           # columns -2 .. n+1
+        row[i:i + 5] += np.array([1.0, -4.0, 6.0, -4.0, 1.0]) / h ** 4
+        row[i + 2] += 4.0
+        a[i] = row[2:n + 2]
+        # ghost points at the free end: w'' = 0 and w''' = -V / EI
+        a[i, 0] += 2.0 * row[1] + 4.0 * row[0]
+        a[i, 1] += -row[1] - 4.0 * row[0]
+        a[i, 2] += row[0]
+        b[i] -= row[0] * 2.0 * h ** 3
+    w = np.linalg.solve(a, b)
+    moment = -(w[2:] - 2.0 * w[1:-1] + w[:-2]) / h ** 2
+    return np.max(np.abs(moment)), np.argmax(np.abs(moment)) * h + h
+
+
+def test_line_capacity_is_that_of_the_beam_behind_eq_5():
+    """Q_f: the end load whose largest moment (at the breaking length) is sigma_f h^2 / 6."""
+    from ramming_sim.core.ice import EDGE_MOMENT, line_capacity
+    moment, where = _beam_edge_moment()
+    assert moment == pytest.approx(EDGE_MOMENT, rel=2e-3)
+    assert where == pytest.approx(math.pi / 4, abs=0.01)
+    lc = characteristic_length(4.5, E, RHO_W, G)
+    q = line_capacity(0.5e6, 4.5, lc)
+    lam = 1.0 / (math.sqrt(2.0) * lc)
+    assert 6.0 * EDGE_MOMENT * q / lam / 4.5 ** 2 == pytest.approx(0.5e6)
+    assert q == pytest.approx(169.0e3, rel=1e-3)
+
+
+def test_spread_capacity_joins_kashteljan_and_the_beam():
+    """P (1 + b / b0): P for a point load, Q_f b for a load along a long edge."""
+    from ramming_sim.core.ice import bearing_capacity, line_capacity, spread_width
+    for h in (3.0, 4.5, 5.0):
+        lc = characteristic_length(h, E, RHO_W, G)
+        b0 = spread_width(h, E, RHO_W, G)
+        p = bearing_force(0.5e6, h)
+        assert b0 / lc == pytest.approx(1.417, abs=1e-3)
+        assert bearing_capacity(p, b0, 0.0) == pytest.approx(p)
+        wide = 1e4 * lc
+        assert bearing_capacity(p, b0, wide) / wide == pytest.approx(
+            line_capacity(0.5e6, h, lc), rel=2e-4)
+        assert bearing_capacity(p, b0, 28.0, 1.0, 1.5) == pytest.approx(
+            2.5 * bearing_capacity(p, b0, 28.0))
+
+
+def test_parabolic_waterline():
+    from ramming_sim.core.ice import waterline_breadth
+    entrance = 28.0 / math.tan(math.radians(30.0))
+    assert waterline_breadth(0.0, 28.0, entrance) == 0.0
+    assert waterline_breadth(entrance, 28.0, entrance) == 28.0
+    assert waterline_breadth(2 * entrance, 28.0, entrance) == 28.0
+    ds = 1e-6
+    slope = waterline_breadth(ds, 28.0, entrance) / ds / 2.0
+    assert slope == pytest.approx(math.tan(math.radians(30.0)), rel=1e-4)

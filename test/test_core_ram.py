@@ -4,38 +4,55 @@ import math
 
 import pytest
 
-from ramming_sim.core import NumericalInstabilityError, Simulator, breaking_length
+from ramming_sim.core import NumericalInstabilityError, Simulator, bearing_force, breaking_length
 from ramming_sim.core.ram import SAMPLE_PERIOD, RamEnd, run_campaign
 from ramming_sim.params import Scenario
 
 
-def _ram_history(thickness=4.5, thrust=40e3):
-    sim = Simulator(Scenario().with_values({'ice.thickness': thickness}))
-    end = RamEnd.for_scenario(sim.scenario.sim)
-    rows, breaks = [], []
+def _paper_ram(**values):
+    """The paper's Fig. 6-8 ram: 4.5 m, 40 kN/m, 5.0 m/s, no open-water resistance."""
+    scenario = Scenario().with_values({'ice.thickness': 4.5,
+                                       'ship.resistance_coefficient': 0.0,
+                                       'sim.ram_time_limit': 10.0, **values})
+    return run_campaign(scenario, 40e3, 1).rams[0], scenario
+
+
+def _times(ram, kind):
+    return [e.t_s for e in ram.events if e.kind == kind]
+
+
+def test_paper_ram_event_by_event():
+    """Contact at 1.4 s, bending failure at the first peak of the load, floe on the hull,
+    the ship at the new edge with most of its speed (docs/model.md, "The paper's ram")."""
+    ram, scenario = _paper_ram()
+    contact = _times(ram, 'first_contact')[0]
+    failure = _times(ram, 'bending_failure')[0]
+    assert contact == pytest.approx(1.4, abs=0.1)
+    assert 0.1 <= failure - contact <= 0.6
+    assert failure == pytest.approx(1.7, abs=0.1)
+    assert any(failure <= t < failure + 0.5 for t in _times(ram, 'floe_hull_contact'))
+    new_edge = _times(ram, 'plate_contact')[0]
+    crack = breaking_length(4.5, 300e6, 1010.0, 9.8)
+    reached = next(e for e in ram.events if e.kind == 'plate_contact')
+    assert reached.x_m == pytest.approx(crack, abs=2.0)
+    assert crack / (new_edge - failure) > 4.5        # the floe cost the ship little speed
+
+
+def test_failure_is_at_the_first_peak_of_the_plate_load():
+    """Up to the failure the plate's load only rises; at the failure it is the capacity."""
+    sim = Simulator(Scenario().with_values({'ice.thickness': 4.5,
+                                            'ship.resistance_coefficient': 0.0}))
     steps = int(round(SAMPLE_PERIOD / sim.model.dt))
-    while not end.update(sim.time, sim.ship_velocity[0], sim.sample.touching):
-        breaks += sim.advance(steps, thrust)
-        rows.append((sim.time, sim.ship_pose, sim.ship_velocity, sim.sample, len(sim.floes())))
-    return sim, end, rows, breaks
-
-
-def test_ram_sequence_at_4_5_m():
-    """Contact, rising crushing force, bending failure, a floe, slide-up bow-up, stop, astern."""
-    sim, end, rows, breaks = _ram_history()
-    contact = next(i for i, r in enumerate(rows) if r[3].touching)
-    assert rows[contact][0] == pytest.approx(1.4, abs=0.2)
-    first_break = breaks[0]
-    before = [r for r in rows if rows[contact][0] <= r[0] < first_break.time]
-    vertical = [r[3].contact[1] for r in before]
-    assert max(vertical[-5:]) > 3 * max(vertical[:2]) > 0
-    assert first_break.floe_length == pytest.approx(breaking_length(4.5, 300e6, 1010.0, 9.8))
-    assert first_break.vertical_force * 3.0 >= first_break.bearing_force
-    after = [r for r in rows if r[0] > first_break.time + 0.05]
-    assert after[0][4] == 1
-    assert math.degrees(max(r[1][2] for r in after)) > 1.0
-    assert min(r[2][0] for r in after) < -0.05
-    assert end.ended and not end.timed_out
+    loads, breaks = [], []
+    while not breaks:
+        breaks = sim.advance(steps, 40e3)
+        loads.append(sim.sample.plate_load)
+    rising = [x for x in loads if x > 0][:-1]
+    assert len(rising) >= 10
+    assert all(b >= a for a, b in zip(rising, rising[1:]))
+    assert breaks[0].load >= breaks[0].capacity > 0
+    assert breaks[0].capacity > bearing_force(0.5e6, 4.5)
+    assert breaks[0].floe_length == pytest.approx(breaking_length(4.5, 300e6, 1010.0, 9.8))
 
 
 def test_ram_end_rule():

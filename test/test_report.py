@@ -23,7 +23,11 @@ from ramming_sim.params import Scenario
 
 pytestmark = pytest.mark.slow
 
-SCENARIO = Scenario().with_values({'ice.thickness': 4.2, 'ship.resistance_coefficient': 0.0})
+#: five times Table 2's flexural strength: the plate breaks once per ram, when the ship
+#: has climbed it and stopped, and the ship slides back: rams that end as the report's
+#: splitting of a CSV log expects (the paper model in Table 2's ice breaks floe after floe)
+SCENARIO = Scenario().with_values({'ice.thickness': 4.2, 'ship.resistance_coefficient': 0.0,
+                                   'ice.flexural_strength': 2.5e6})
 
 
 @pytest.fixture(scope='module')
@@ -79,7 +83,11 @@ def test_figures_plot_the_logs_data_with_units(run):
     (scene_ax,) = plots.scene(log).axes
     assert 'deg bow up' in scene_ax.get_title()
     assert f'{max(r.max_pitch_deg for r in rams):.2f}' in scene_ax.get_title()
-    assert any(p.get_label() == 'floes' for p in scene_ax.patches)
+    markers = plots.markers_near(log, int(log.t_ns[plots.max_pitch_index(log)])).markers
+    drawn = [p.get_label() for p in scene_ax.patches]
+    for ns in ('floes', 'plate'):
+        assert drawn.count(ns) == sum(m.ns == ns and m.type == plots.CUBE for m in markers)
+    assert 'plate' in drawn
     for ax in (speed_ax, pitch_ax, force_ax, scene_ax):
         assert '[' in ax.get_ylabel()
     assert '[s]' in pitch_ax.get_xlabel() and '[m]' in scene_ax.get_xlabel()

@@ -13,9 +13,8 @@ on-disk cache), so a worker is ready as soon as it is forked.
 from concurrent.futures import ProcessPoolExecutor, as_completed
 import multiprocessing
 
-from ..cli.campaign import summary
 from ..core import NumericalInstabilityError
-from ..core.ram import run_campaign
+from ..core.ram import campaign_summary, run_campaign
 from .cases import BatchInputError
 from .progress import ProgressBar
 
@@ -37,7 +36,7 @@ def run_case(case):
                    initial_speed_m_s=case.scenario.sim.initial_speed, rams=[],
                    avg_penetration_m=None, avg_max_pitch_deg=None, error=str(error))
         return row
-    row.update(summary(case.scenario, case.thrust_kn, campaign))
+    row.update(campaign_summary(case.scenario, case.thrust_kn, campaign))
     return row
 
 

@@ -8,11 +8,11 @@ The paper neglects open-water resistance, so the campaign sets
 
 import csv
 import json
-import math
 import sys
 
 from ..core import NumericalInstabilityError
-from ..core.ram import HISTORY_FIELDS, run_campaign
+from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
+from ..params import check_ram_thrust
 from .scenario_args import add_scenario_arguments, scenario_from_args
 
 
@@ -27,6 +27,8 @@ def add_arguments(parser):
     parser.add_argument('--json', action='store_true', help='print one JSON object')
     parser.add_argument('--history', metavar='CSV', help='write the sampled time history')
     parser.add_argument('--bag', metavar='DIR', help='write a rosbag2 MCAP bag of the run')
+    parser.add_argument('--figures', metavar='DIR', help="write every ram's figures (Figs. 6-8 "
+                        'and an animated GIF) into DIR')
     add_scenario_arguments(parser)
 
 
@@ -40,21 +42,6 @@ def campaign_scenario(args):
     if not args.resistance:
         extra['ship.resistance_coefficient'] = 0.0
     return scenario_from_args(args, extra)
-
-
-def summary(scenario, thrust_kn, campaign):
-    """The campaign as the JSON object of the command."""
-    rams = [{'index': r.index, 'arrival_point_m': round(r.arrival_point, 4),
-             'penetration_m': None if r.penetration is None else round(r.penetration, 4),
-             'max_pitch_deg': round(r.max_pitch_deg, 4), 'floes_broken': r.floes_broken,
-             'duration_s': round(r.duration, 4), 'timed_out': r.timed_out,
-             'impact_speed_m_s': None if math.isnan(r.impact_speed)
-             else round(r.impact_speed, 4)} for r in campaign.rams]
-    later = [r['penetration_m'] for r in rams[1:]]
-    return {'thickness_m': scenario.ice.thickness, 'thrust_kN_per_m': thrust_kn,
-            'initial_speed_m_s': scenario.sim.initial_speed, 'rams': rams,
-            'avg_penetration_m': round(sum(later) / len(later), 4) if later else None,
-            'avg_max_pitch_deg': round(sum(r['max_pitch_deg'] for r in rams) / len(rams), 4)}
 
 
 def print_table(result, stream=sys.stdout):
@@ -80,26 +67,38 @@ def write_history(path, history):
         writer.writerows(history)
 
 
+def write_figures(out_dir, campaign, scenario):
+    """Each ram's figures (:mod:`ramming_sim.logs.ram_figures`), the paths on stderr."""
+    from ..logs import ram_figures
+    from ..logs.ram_view import campaign_views
+    for path in ram_figures.write_all(campaign_views(campaign, scenario), out_dir):
+        print(f'wrote {path}', file=sys.stderr)
+
+
 def run(args):
     if args.rams < 1:
         print('ramming-sim campaign: --rams must be at least 1', file=sys.stderr)
         return 2
+    check_ram_thrust(args.thrust, '--thrust')
     scenario = campaign_scenario(args)
     recorder = None
     if args.bag:
         from ..logs.offline import CampaignBagRecorder
         recorder = CampaignBagRecorder(args.bag, scenario)
     try:
-        campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder)
+        campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder,
+                                keep_frames=bool(args.figures))
     except NumericalInstabilityError as error:
         print(f'ramming-sim campaign: {error}', file=sys.stderr)
         return 3
     finally:
         if recorder is not None:
             recorder.close()
-    result = summary(scenario, args.thrust, campaign)
+    result = campaign_summary(scenario, args.thrust, campaign)
     if args.history:
         write_history(args.history, campaign.history)
+    if args.figures:
+        write_figures(args.figures, campaign, scenario)
     if args.json:
         print(json.dumps(result))
     else:

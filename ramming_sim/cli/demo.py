@@ -26,12 +26,12 @@ import time
 from ..control.autopilot import AutopilotSettings, RamSummary
 from ..ros_env import ensure_ament_prefix
 
-#: the defaults: impact speed about 5 m/s in 4 m ice; 3 rams in about 2.5 min of wall time
+#: the defaults: impact speed about 5 m/s in 4 m ice; 3 rams of up to 120 s each
 THICKNESS = 4.0         # m
 RAMS = 3
-REAL_TIME_FACTOR = 5.0
+REAL_TIME_FACTOR = 3.0  # many floes alive: at 5 the recorder fell behind on two cores
 BACKING_DISTANCE = AutopilotSettings().backing_distance   # m
-TIMEOUT = 300.0         # s wall for the rams
+TIMEOUT = 600.0         # s wall for the rams, which run to the ram time limit
 #: real-time factor the sim starts with: held until the others listen
 HOLD_FACTOR = 1e-9
 READY_TIMEOUT = 60.0    # s wall for each process to start and discover the others

@@ -3,7 +3,8 @@
 LOG is a bag (directory or .mcap) or a CSV in the ship-monitoring layout of
 ``ramming-sim export``. Prints the rams and the per-band table; with
 ``--measured`` the paper's measured Table 3 is set beside it. Writes the PNG
-figures of :mod:`ramming_sim.logs.plots` into DIR (default ``<LOG>_report``).
+figures of :mod:`ramming_sim.logs.plots` into DIR (default ``<LOG>_report``)
+and, for a bag, every ram's figures and GIF of :mod:`ramming_sim.logs.ram_figures`.
 """
 
 import os
@@ -41,8 +42,15 @@ def run(args):
     measured = report.read_measured() if args.measured else None
     print('\n'.join(report.band_lines(report.bands(ram_list), measured)))
     out = args.out or os.path.normpath(args.log).rsplit('.', 1)[0] + '_report'
-    paths = plots.write_all(log, ram_list, out)
+    paths = list(plots.write_all(log, ram_list, out).values()) + ram_paths(log, ram_list, out)
     print()
-    for path in paths.values():
+    for path in paths:
         print(f'wrote {path}')
     return 0
+
+
+def ram_paths(log, ram_list, out):
+    """Write each ram's figures of a bag (a CSV has no ice loads or scenes: none); the paths."""
+    from ..logs import ram_figures
+    from ..logs.ram_view import log_views
+    return ram_figures.write_all(log_views(log, ram_list), out)

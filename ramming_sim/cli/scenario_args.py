@@ -1,5 +1,6 @@
 """Command-line flags for every scenario parameter, shared by the batch commands."""
 
+from ..models import DEFAULT_MODEL, PRESETS
 from ..params import GROUPS, ParameterError, limit_of, names
 from ..scenario_file import load_scenario
 
@@ -14,6 +15,9 @@ def add_scenario_arguments(parser):
     group = parser.add_argument_group('scenario (defaults: config/shirase_ii.yaml)')
     group.add_argument('--config', metavar='FILE',
                        help='scenario file in the ros__parameters form')
+    group.add_argument('--model', choices=sorted(PRESETS), default=None,
+                       help="model preset (docs/model.md); default: the file's model: key, "
+                       f'else {DEFAULT_MODEL}')
     group.add_argument('--set', metavar='NAME=VALUE', action='append', default=[],
                        help='override a parameter by its dotted name, e.g. ice.friction=0.05')
     for name in names():
@@ -41,7 +45,8 @@ def scenario_from_args(args, extra=None):
         if value is not None:
             overrides[name] = value
     overrides.update(extra or {})
-    return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS)
+    return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS,
+                         model=getattr(args, 'model', None))
 
 
 #: keys of the scenario file that configure the ROS node, not the physics

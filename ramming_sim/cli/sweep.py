@@ -16,6 +16,7 @@ from ..batch.cases import BatchInputError, grid_cases, parse_values, scenario_wi
 from ..batch.montecarlo import parse_vary, sample_cases
 from ..batch.runner import run_cases
 from ..batch.table import monte_carlo_spread, write_table
+from ..params import check_ram_thrust
 from .campaign import campaign_scenario
 from .scenario_args import add_scenario_arguments
 
@@ -74,7 +75,8 @@ def build_cases(args):
     base = campaign_scenario(args)
     thickness = (None if args.thickness_values is None
                  else parse_values('--thickness', args.thickness_values))
-    thrust = parse_values('--thrust', args.thrust_values)
+    thrust = [check_ram_thrust(value, '--thrust')
+              for value in parse_values('--thrust', args.thrust_values)]
     if not args.vary:
         return grid_cases(base, thickness, thrust, args.rams), None
     distributions = [parse_vary(text) for text in args.vary]

@@ -10,7 +10,8 @@ One cycle, as an icebreaker crew rams:
 ``accelerating``
     full ahead through open water or the channel.
 ``ramming``
-    from the first sample with ice contact: full ahead while the ship slides
+    from the first sample with ice contact in the second half of the run-up
+    (:func:`starts_ram`): full ahead while the ship slides
     up and stops; the ram ends by :class:`ramming_sim.core.ram.RamEnd`, fed
     from that first contact on with the odom-frame vx and the contact flag of
     every sample, started at that sample's time.
@@ -28,7 +29,6 @@ from dataclasses import dataclass
 import math
 import re
 
-from ..core.ram import RamEnd, bow_x
 from ..params import SimParams
 
 BACKING = 'backing'
@@ -111,6 +111,7 @@ class _Ram:
     """Running measurements of the ram in progress."""
 
     def __init__(self, settings, sample):
+        from ..core.ram import RamEnd
         self.end = RamEnd(speed=settings.stop_speed, duration=settings.stop_duration,
                           time_limit=settings.ram_time_limit, start_time=sample.time)
         self.arrival = -math.inf
@@ -121,6 +122,16 @@ class _Ram:
         self.arrival = max(self.arrival, bow)
         self.max_pitch = max(self.max_pitch, sample.pitch_up)
         return self.end.update(sample.time, sample.vx, sample.touching)
+
+
+def starts_ram(bow, reference, settings):
+    """Whether an ice contact with the bow at ``bow`` (m) starts a ram.
+
+    Contacts in the first half of the run-up, more than half the backing
+    distance behind the reference point, are floes brushed in the channel the
+    earlier rams left (the paper model leaves many), not the ice edge.
+    """
+    return bow >= reference - 0.5 * settings.backing_distance
 
 
 class Autopilot:
@@ -142,6 +153,8 @@ class Autopilot:
 
     def update(self, sample):
         """Take one sample; returns the :class:`RamSummary` of a ram that just ended, or None."""
+        # imported here: importing the core loads numba, which the node's --help does not need
+        from ..core.ram import bow_x
         s = self.settings
         bow = bow_x((sample.x, 0.0, sample.pitch_up), s.bow_offset)
         if self.phase == BACKING:
@@ -149,7 +162,7 @@ class Autopilot:
                 self.thrust = s.ahead_thrust
             if self.thrust > 0.0 and sample.vx >= 0.0:
                 self.phase = ACCELERATING
-        if self.phase == ACCELERATING and sample.touching:
+        if self.phase == ACCELERATING and sample.touching and starts_ram(bow, self.reference, s):
             self.phase = RAMMING
             self._ram = _Ram(s, sample)
         if self.phase == RAMMING and self._ram.update(sample, bow):

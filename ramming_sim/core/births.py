@@ -9,8 +9,9 @@ import numpy as np
 
 from .model import (
     MAX_CIRCLES,
-    OUT_PLATE_VERTICAL,
-    PLATE_BEARING,
+    OUT_CAPACITY,
+    OUT_CONTACT_WIDTH,
+    OUT_PLATE_LOAD,
     PLATE_BOTTOM,
     PLATE_BREAKING,
     PLATE_EDGE,
@@ -106,8 +107,8 @@ def break_plate(m, d):
                       0.0)
     k = d.n_events[0]
     e = d.events[k]
-    e[0], e[1], e[2] = d.time[0], d.out[OUT_PLATE_VERTICAL], plate[PLATE_BEARING]
-    e[3], e[4], e[5] = edge + length, length, floe
+    e[0], e[1], e[2] = d.time[0], d.out[OUT_PLATE_LOAD], d.out[OUT_CAPACITY]
+    e[3], e[4], e[5], e[6] = edge + length, length, floe, d.out[OUT_CONTACT_WIDTH]
     d.n_events[0] = k + 1
     plate[:] = d.next_plate
     plate[PLATE_EDGE] = edge + length

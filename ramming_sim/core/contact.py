@@ -17,14 +17,19 @@ from numba import njit
 import numpy as np
 
 from .geometry import box_distance, cross, point_velocity
+from .ice import waterline_breadth
 from .model import (
     OUT_CONTACT_M,
+    OUT_CONTACT_WIDTH,
     OUT_CONTACT_X,
     OUT_CONTACT_Z,
     OUT_CRUSH_LENGTH,
     OUT_FRICTION_M,
     OUT_FRICTION_X,
     OUT_FRICTION_Z,
+    OUT_NORMAL_SPEED,
+    OUT_PLATE_LOAD,
+    OUT_PLATE_TOUCHING,
     OUT_PLATE_VERTICAL,
     OUT_TOUCHING,
     PLATE,
@@ -56,6 +61,37 @@ def _column_load(m, tx, tz):
 
 
 @njit(cache=True, inline='always')
+def add_ship_load(out, rx, rz, cx, cz, gx, gz):
+    """Add a contact force (cx, cz) and a friction force (gx, gz) at lever arm (rx, rz).
+
+    Into the ship's outputs: forces per metre of breadth and their pitch
+    moments about the centre of gravity (bow-up positive).
+    """
+    out[OUT_CONTACT_X] += cx
+    out[OUT_CONTACT_Z] += cz
+    out[OUT_CONTACT_M] += cross(rx, rz, cx, cz)
+    out[OUT_FRICTION_X] += gx
+    out[OUT_FRICTION_Z] += gz
+    out[OUT_FRICTION_M] += cross(rx, rz, gx, gz)
+
+
+@njit(cache=True, inline='always')
+def front_at_height(world_hull, z):
+    """World x of the foremost point of the hull's lower boundary at height ``z``.
+
+    Where the bow's waterline at that height starts: the stem, or the upper
+    bow when the bow is pitched down. -inf if the hull does not reach ``z``.
+    """
+    front = -np.inf
+    for j in range(world_hull.shape[0] - 1):
+        az, bz = world_hull[j, 1], world_hull[j + 1, 1]
+        if az != bz and min(az, bz) <= z <= max(az, bz):
+            ax, bx = world_hull[j, 0], world_hull[j + 1, 0]
+            front = max(front, ax + (z - az) * (bx - ax) / (bz - az))
+    return front
+
+
+@njit(cache=True, inline='always')
 def crush_plate(m, q, v, plate, columns, world_hull, out):
     """Crushing force of the plate ice on the ship (Eqs. 1-3), and ice consumption.
 
@@ -66,9 +102,22 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
     column carries F_nom = sigma_c * ds along the inward hull normal (Eq. 1)
     and Coulomb friction f_i F_nom against the sliding speed (Eq. 2). For a
     stem at angle theta this is F_nom (-sin t - f cos t, cos t - f sin t)
-    on a ship sliding forward and up (Eq. 3, corrected). ``q`` and ``v``
-    are the poses and velocities of the bodies, ``columns`` the column tops;
-    the forces on the ship are added to ``out``.
+    on a ship sliding forward and up (Eq. 3, corrected).
+
+    The 2D force of a column acts over the breadth b of the bow's waterline
+    at the ice top, s metres behind the bow's front at that height (a
+    parabolic waterline, :func:`~ramming_sim.core.ice.waterline_breadth`);
+    with ``contact_width`` 0, over the whole breadth B as in the paper's strip.
+    For a bow whose waterlines are the design waterline shifted along the
+    stem, this is the exact 3D crushing force: its vertical part is sigma_c
+    times the planform area in contact, its horizontal part tan(theta) times
+    that (docs/model.md).
+    The ship's equations take it per metre of breadth (times b / B); the
+    plate takes the whole of it (``OUT_PLATE_LOAD``, N): Newton's third law.
+    ``OUT_CONTACT_WIDTH`` is the widest b in contact, ``OUT_NORMAL_SPEED``
+    the load-weighted speed of the hull into the ice. ``q`` and ``v`` are
+    the poses and velocities of the bodies, ``columns`` the column tops; the
+    forces on the ship are added to ``out``.
     """
     edge, zbot = plate[PLATE_EDGE], plate[PLATE_BOTTOM]
     s = m.column_spacing
@@ -79,9 +128,11 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
     # no column top is above the intact plate's; a rising hull segment above this
     # ceiling stays clear of the ice up to its end, so its columns are skipped
     ceiling = plate[PLATE_TOP] + m.contact_tolerance + 1e-6
+    front = front_at_height(world_hull, plate[PLATE_TOP])
     j = 0
     loaded = -1  # the segment whose column load is in ux ... friction_force
     ux = uz = nx = nz = crushed = fx = fz = friction_force = 0.0
+    pressing = 0.0
     i = i0
     while i < i1:
         col = i
@@ -111,19 +162,29 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
         rx, rz = x - q[SHIP, 0], z_hull - q[SHIP, 1]
         vx, vz = point_velocity(v, SHIP, rx, rz)
         out[OUT_TOUCHING] = 1.0
-        if vx * nx + vz * nz < 0.0:
+        out[OUT_PLATE_TOUCHING] = 1.0
+        v_n = vx * nx + vz * nz
+        if v_n < 0.0:
             continue
-        out[OUT_CRUSH_LENGTH] += crushed
-        out[OUT_CONTACT_X] += fx
-        out[OUT_CONTACT_Z] += fz
-        out[OUT_CONTACT_M] += cross(rx, rz, fx, fz)
+        if m.contact_width > 0.0:
+            width = waterline_breadth(front - x, m.breadth, m.entrance_length)
+        else:
+            width = m.breadth
+        share = width / m.breadth
+        out[OUT_CONTACT_WIDTH] = max(out[OUT_CONTACT_WIDTH], width)
         slide = vx * ux + vz * uz
         scale = min(abs(slide) / m.friction_speed, 1.0) * (1.0 if slide > 0.0 else -1.0)
-        gx, gz = friction_force * scale * ux, friction_force * scale * uz
-        out[OUT_FRICTION_X] += gx
-        out[OUT_FRICTION_Z] += gz
-        out[OUT_FRICTION_M] += cross(rx, rz, gx, gz)
-        out[OUT_PLATE_VERTICAL] += fz + gz
+        cx, cz = share * fx, share * fz
+        gx = share * friction_force * scale * ux
+        gz = share * friction_force * scale * uz
+        out[OUT_CRUSH_LENGTH] += share * crushed
+        add_ship_load(out, rx, rz, cx, cz, gx, gz)
+        out[OUT_PLATE_VERTICAL] += cz + gz
+        out[OUT_NORMAL_SPEED] += v_n * share
+        pressing += share
+    out[OUT_PLATE_LOAD] = out[OUT_PLATE_VERTICAL] * m.breadth
+    if pressing > 0.0:
+        out[OUT_NORMAL_SPEED] /= pressing
 
 
 @njit(cache=True, inline='always')

@@ -1,6 +1,8 @@
-"""Plate-ice mechanics of the paper: freeboard, Eq. 4 and Eq. 5."""
+"""Plate-ice mechanics: freeboard, Eqs. 4-5, the capacity of a spread load, the bow waterline."""
 
 import math
+
+from numba import njit
 
 
 def freeboard(thickness, ice_density, water_density):
@@ -26,3 +28,62 @@ def breaking_length(thickness, youngs_modulus, water_density, gravity):
 def bearing_force(flexural_strength, thickness):
     """Kashteljan's bearing capacity P = 0.518 sigma_f h^2, Eq. 4 (N, a whole force)."""
     return 0.518 * flexural_strength * thickness ** 2
+
+
+#: largest bending moment of a semi-infinite beam on a Winkler foundation under an end
+#: load Q per metre, in units of Q / lambda (Hetenyi 1946): e^(-pi/4) sin(pi/4)
+EDGE_MOMENT = math.exp(-math.pi / 4.0) * math.sin(math.pi / 4.0)
+
+
+def line_capacity(flexural_strength, thickness, characteristic):
+    """End line load Q_f (N/m) that breaks a floating strip: 6 M_max / h^2 = sigma_f.
+
+    M_max = EDGE_MOMENT Q / lambda with lambda = 1 / (sqrt(2) l_c), at the
+    breaking length of Eq. 5; so Q_f = sigma_f h^2 / (6 sqrt(2) EDGE_MOMENT l_c).
+    """
+    return flexural_strength * thickness ** 2 / (6.0 * math.sqrt(2.0) * EDGE_MOMENT
+                                                 * characteristic)
+
+
+def spread_width(thickness, youngs_modulus, water_density, gravity):
+    """b0 (m) of the capacity P (1 + b / b0) of a plate edge loaded over a width b.
+
+    The two published limits: Kashteljan's P (Eq. 4) for a load concentrated
+    at the edge (b -> 0), and Q_f b of the beam on elastic foundation behind
+    Eq. 5 for a load along a long edge (b >> l_c). The straight line through
+    both, P + Q_f b, has b0 = P / Q_f = 0.518 * 6 sqrt(2) EDGE_MOMENT l_c =
+    1.417 l_c, independent of sigma_f and h (docs/model.md, "Bending failure").
+    """
+    lc = characteristic_length(thickness, youngs_modulus, water_density, gravity)
+    return bearing_force(1.0, 1.0) / line_capacity(1.0, 1.0, lc)
+
+
+@njit(cache=True, inline='always')
+def bearing_capacity(bearing, spread, width, normal_speed=0.0, rate=0.0):
+    """Capacity (N) of the plate edge under a load spread over ``width`` (m).
+
+    ``bearing`` is Kashteljan's P (Eq. 4), ``spread`` the b0 of
+    :func:`spread_width`; a rate effect 1 + rate |v_n|^0.4 (v_n in m/s, the
+    normal speed of the hull into the ice) as in the Aalto level-ice code.
+    """
+    return bearing * (1.0 + width / spread) * (1.0 + rate * abs(normal_speed) ** 0.4)
+
+
+def entrance_length(ship):
+    """Length (m) behind the stem over which a parabolic waterline widens to the breadth.
+
+    Half-breadth y(s) = (B/2) (1 - (1 - s/L_e)^2) has the slope tan(alpha)
+    at the stem (s = 0) when L_e = B / tan(alpha).
+    """
+    return ship.breadth / math.tan(math.radians(ship.waterline_entrance_angle_deg))
+
+
+@njit(cache=True, inline='always')
+def waterline_breadth(s, breadth, entrance):
+    """Breadth (m) of the parabolic bow waterline at ``s`` metres behind the stem."""
+    if s <= 0.0:
+        return 0.0
+    if s >= entrance:
+        return breadth
+    u = 1.0 - s / entrance
+    return breadth * (1.0 - u * u)

@@ -2,14 +2,10 @@
 
 from numba import njit
 
+from .contact import add_ship_load
 from .geometry import cross, point_velocity
 from .model import (
-    OUT_CONTACT_M,
-    OUT_CONTACT_X,
-    OUT_CONTACT_Z,
-    OUT_FRICTION_M,
-    OUT_FRICTION_X,
-    OUT_FRICTION_Z,
+    OUT_FLOE_TOUCHING,
     OUT_TOUCHING,
     PLATE,
     SHIP,
@@ -130,13 +126,9 @@ def _record_on_ship(impulse_duration, q, contacts, n, out):
         nx, nz = contacts[k, 4], contacts[k, 5]
         jnx, jnz = f * j_n * nx, f * j_n * nz
         jtx, jtz = -f * j_t * nz, f * j_t * nx
-        out[OUT_CONTACT_X] += jnx
-        out[OUT_CONTACT_Z] += jnz
-        out[OUT_CONTACT_M] += cross(rx, rz, jnx, jnz)
-        out[OUT_FRICTION_X] += jtx
-        out[OUT_FRICTION_Z] += jtz
-        out[OUT_FRICTION_M] += cross(rx, rz, jtx, jtz)
+        add_ship_load(out, rx, rz, jnx, jnz, jtx, jtz)
         out[OUT_TOUCHING] = 1.0
+        out[OUT_FLOE_TOUCHING] = 1.0
 
 
 @njit(cache=True, inline='always')

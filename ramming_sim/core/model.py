@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .hull import build_hull
-from .ice import bearing_force, breaking_length, freeboard
+from .ice import bearing_force, breaking_length, entrance_length, freeboard, spread_width
 
 SHIP = 0
 #: index of the plate as the second body of a contact
@@ -27,7 +27,13 @@ MAX_CIRCLES = 512
 OUT_CONTACT_X, OUT_CONTACT_Z, OUT_CONTACT_M = 0, 1, 2
 OUT_FRICTION_X, OUT_FRICTION_Z, OUT_FRICTION_M = 3, 4, 5
 OUT_PLATE_VERTICAL, OUT_CRUSH_LENGTH, OUT_TOUCHING = 6, 7, 8
-N_OUT = 9
+#: whole-ship vertical load on the plate (N), the waterline breadth at the contact (m),
+#: the load-weighted normal speed into the ice (m/s), plate and floe contact flags
+OUT_PLATE_LOAD, OUT_CONTACT_WIDTH, OUT_NORMAL_SPEED = 9, 10, 11
+OUT_PLATE_TOUCHING, OUT_FLOE_TOUCHING = 12, 13
+#: the plate's capacity (N) for the contact of the step, set by the failure stage
+OUT_CAPACITY = 14
+N_OUT = 15
 
 
 class Model(NamedTuple):
@@ -44,7 +50,10 @@ class Model(NamedTuple):
     heave_damping: float        # N s/m
     pitch_damping: float        # N m s
     resistance: float           # N s^2/m^2
-    loaded_width: float         # m
+    breadth: float              # m, whole breadth B (2D forces are per metre of it)
+    entrance_length: float      # m, length over which the waterline widens to B
+    contact_width: float        # 1: forces over the waterline breadth at the contact, 0: over B
+    capacity_rate: float        # c of the rate factor 1 + c |v_n|^0.4 on the capacity
     # ice material
     ice_density: float
     compressive_strength: float
@@ -79,10 +88,12 @@ class Data(NamedTuple):
     circle_radius: np.ndarray  # (B,) m
     floe_id: np.ndarray     # (B,) int, stable id of the floe in each slot
     next_id: np.ndarray     # (1,) int, id of the next floe born
-    plate: np.ndarray       # (6,) edge x, top z, bottom z, thickness, P (N), breaking length
-    next_plate: np.ndarray  # (6,) the same for ice not yet reached (after the next crack)
+    plate: np.ndarray       # (7,) edge x, top z, bottom z, thickness, P (N), breaking length,
+    #                         spread width b0 (m) of the capacity P (1 + b / b0)
+    next_plate: np.ndarray  # (7,) the same for ice not yet reached (after the next crack)
     columns: np.ndarray     # (N,) top z of each ice column ahead of the edge (crushed seat)
-    events: np.ndarray      # (E, 6) breaks: time, F_z, P, crack x, floe length, floe id
+    events: np.ndarray      # (E, 7) breaks: time, load (N), capacity (N), crack x, floe length,
+    #                         floe id, contact width (m)
     n_events: np.ndarray    # (1,) int
     out: np.ndarray         # (N_OUT,) outputs of the last step
     contacts: np.ndarray    # (C, 10) a, b, px, pz, nx, nz, depth, j_n, j_t, target v_n
@@ -90,6 +101,8 @@ class Data(NamedTuple):
 
 
 PLATE_EDGE, PLATE_TOP, PLATE_BOTTOM, PLATE_THICKNESS, PLATE_BEARING, PLATE_BREAKING = range(6)
+PLATE_SPREAD = 6
+PLATE_FIELDS = 7
 #: most break events held between two calls of the compiled loop
 MAX_EVENTS = 16
 
@@ -106,7 +119,9 @@ def build_model(scenario):
                                                                  * hull.mass),
         pitch_damping=2.0 * ship.pitch_damping_ratio * math.sqrt(
             max(hull.pitch_stiffness, 0.0) * hull.inertia),
-        resistance=ship.resistance_coefficient, loaded_width=ship.bow_loaded_width,
+        resistance=ship.resistance_coefficient, breadth=ship.breadth,
+        entrance_length=entrance_length(ship), contact_width=ship.contact_width,
+        capacity_rate=ice.capacity_rate,
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
         friction=ice.friction, restitution=ice.restitution,
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
@@ -128,8 +143,9 @@ def new_data(scenario, model):
         circles=np.zeros((n_bodies, MAX_CIRCLES, 2)),
         n_circles=np.zeros(n_bodies, dtype=np.int64), circle_radius=np.zeros(n_bodies),
         floe_id=np.zeros(n_bodies, dtype=np.int64), next_id=np.ones(1, dtype=np.int64),
-        plate=np.zeros(6), next_plate=np.zeros(6), columns=np.zeros(n_columns),
-        events=np.zeros((MAX_EVENTS, 6)), n_events=np.zeros(1, dtype=np.int64),
+        plate=np.zeros(PLATE_FIELDS), next_plate=np.zeros(PLATE_FIELDS),
+        columns=np.zeros(n_columns),
+        events=np.zeros((MAX_EVENTS, 7)), n_events=np.zeros(1, dtype=np.int64),
         out=np.zeros(N_OUT),
         contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))
     data.alive[SHIP] = True
@@ -146,4 +162,5 @@ def plate_row(ice, water, edge_x):
     top = freeboard(ice.thickness, ice.density, water.density)
     return (edge_x, top, top - ice.thickness, ice.thickness,
             bearing_force(ice.flexural_strength, ice.thickness),
-            breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity))
+            breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity),
+            spread_width(ice.thickness, ice.youngs_modulus, water.density, water.gravity))

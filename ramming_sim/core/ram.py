@@ -8,6 +8,7 @@ x-velocity of the centre of gravity and whether ice touches the ship.
 from dataclasses import dataclass, field
 import math
 
+from .ledger import RamLedger
 from .simulator import Simulator
 
 #: the campaign and the logs sample the ship every 0.01 s, as the monitoring system does
@@ -72,64 +73,124 @@ class RamResult:
     duration: float             # s
     timed_out: bool
     impact_speed: float         # m/s, speed at first contact
+    events: list = field(default_factory=list)   # RamEvent, in time order
+
+
+@dataclass(frozen=True)
+class Frame:
+    """The scene at one instant of a ram: ship pose, plate and floes (world frame, m, rad)."""
+
+    t_s: float                  # s since the ram's start
+    pose: tuple                 # x, z, pitch (bow-up) of the ship's centre of gravity
+    plate_edge: float
+    plate_top: float
+    plate_bottom: float
+    seat: tuple                 # (x, top z) of the plate surface ahead of the edge, every 0.5 m
+    floes: tuple                # (x, z, angle, length, thickness) of each live floe
+
+
+#: frames every 0.1 s of simulated time (the animation's frame rate)
+FRAME_PERIOD = 0.1
+#: how far ahead of the edge a frame keeps the plate surface (m), and its resolution
+SEAT_LENGTH, SEAT_STEP = 40.0, 0.5
+
+
+def frame(sim, start_time):
+    """The :class:`Frame` of a simulator now."""
+    edge = sim.plate_edge
+    seat = tuple((edge + dx, sim.plate_bottom + sim.ice_thickness_at(edge + dx + 1e-9))
+                 for dx in [i * SEAT_STEP for i in range(int(SEAT_LENGTH / SEAT_STEP) + 1)])
+    return Frame(t_s=sim.time - start_time, pose=sim.ship_pose, plate_edge=edge,
+                 plate_top=sim.plate_top, plate_bottom=sim.plate_bottom, seat=seat,
+                 floes=tuple((f.x, f.z, f.angle, f.length, f.thickness) for f in sim.floes()))
 
 
 @dataclass
 class Campaign:
-    """Rams of a campaign and the sampled time history of all of them."""
+    """Rams of a campaign, the sampled time history of all of them, and frames if asked for."""
 
     rams: list = field(default_factory=list)
     history: list = field(default_factory=list)
+    frames: list = field(default_factory=list)   # per ram, a list of Frame (if kept)
 
 
 HISTORY_FIELDS = ('t', 'x', 'z', 'pitch', 'speed', 'contact_fx', 'contact_fz',
                   'friction_fx', 'friction_fz', 'floes')
 
 
-def run_ram(sim, thrust, index, previous_arrival, history, recorder=None):
+def run_ram(sim, thrust, index, previous_arrival, history, recorder=None, frames=None):
     """One ram from the start state to its end (see :class:`RamEnd`).
 
     ``recorder``, if given, gets ``ram_started(sim, index)`` and then
     ``sample(sim)`` after every sample: a sink for logs, not a control path.
+    ``frames``, if a list, receives a :class:`Frame` every ``FRAME_PERIOD``.
     """
     sim.clear_floes()
     sim.place_ship_for_ram()
     if recorder is not None:
         recorder.ram_started(sim, index)
     steps = max(int(round(SAMPLE_PERIOD / sim.model.dt)), 1)
+    per_frame = max(int(round(FRAME_PERIOD / SAMPLE_PERIOD)), 1)
     start = sim.time
     end = RamEnd.for_scenario(sim.scenario.sim, start)
-    arrival = -math.inf
-    max_pitch = -math.inf
-    breaks = 0
-    impact = math.nan
+    ledger = RamLedger(start)
+    if frames is not None:
+        frames.append(frame(sim, start))
+    n = 0
     while True:
-        breaks += len(sim.advance(steps, thrust))
+        breaks = sim.advance(steps, thrust)
+        n += 1
         pose, vel, sample = sim.ship_pose, sim.ship_velocity, sim.sample
-        arrival = max(arrival, bow_x(pose, sim.hull.stem_waterline))
-        max_pitch = max(max_pitch, pose[2])
-        if sample.touching and math.isnan(impact):
-            impact = vel[0]
+        stem = bow_x(pose, sim.hull.stem_waterline)
+        ledger.update(sim.time, stem, pose[2], vel[0], sample.plate_touching,
+                      sample.floe_touching, [b.time for b in breaks])
         if recorder is not None:
             recorder.sample(sim)
+        if frames is not None and n % per_frame == 0:
+            frames.append(frame(sim, start))
         history.append((sim.time, pose[0], pose[1], pose[2],
                         math.hypot(vel[0], vel[1]), sample.contact[0], sample.contact[1],
                         sample.friction[0], sample.friction[1], sim.floe_count))
         if end.update(sim.time, vel[0], sample.touching):
             break
+    arrival = ledger.arrival
     penetration = None if previous_arrival is None else arrival - previous_arrival
     return RamResult(index=index, arrival_point=arrival, penetration=penetration,
-                     max_pitch_deg=math.degrees(max_pitch), floes_broken=breaks,
-                     duration=sim.time - start, timed_out=end.timed_out, impact_speed=impact)
+                     max_pitch_deg=math.degrees(ledger.max_pitch),
+                     floes_broken=ledger.floes_broken, duration=sim.time - start,
+                     timed_out=end.timed_out, impact_speed=ledger.impact_speed,
+                     events=ledger.close(sim.time, stem))
 
 
-def run_campaign(scenario, thrust, rams, recorder=None):
+def run_campaign(scenario, thrust, rams, recorder=None, keep_frames=False):
     """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth)."""
     sim = Simulator(scenario)
     campaign = Campaign()
     previous = None
     for index in range(1, rams + 1):
-        result = run_ram(sim, thrust, index, previous, campaign.history, recorder)
+        frames = [] if keep_frames else None
+        result = run_ram(sim, thrust, index, previous, campaign.history, recorder, frames)
         campaign.rams.append(result)
+        if keep_frames:
+            campaign.frames.append(frames)
         previous = result.arrival_point
     return campaign
+
+
+def _rounded(value):
+    return None if value is None or math.isnan(value) else round(value, 4)
+
+
+def campaign_summary(scenario, thrust_kn, campaign):
+    """A campaign as the JSON object of ``ramming-sim campaign --json`` (and a sweep row)."""
+    rams = [{'index': r.index, 'arrival_point_m': _rounded(r.arrival_point),
+             'penetration_m': _rounded(r.penetration),
+             'max_pitch_deg': round(r.max_pitch_deg, 4), 'floes_broken': r.floes_broken,
+             'duration_s': round(r.duration, 4), 'timed_out': r.timed_out,
+             'impact_speed_m_s': _rounded(r.impact_speed),
+             'events': [e.as_dict() for e in r.events]} for r in campaign.rams]
+    later = [r['penetration_m'] for r in rams[1:]]
+    return {'thickness_m': scenario.ice.thickness, 'thrust_kN_per_m': thrust_kn,
+            'initial_speed_m_s': scenario.sim.initial_speed, 'rams': rams,
+            'avg_penetration_m': round(sum(later) / len(later), 4) if later else None,
+            'avg_max_pitch_deg': round(sum(r['max_pitch_deg'] for r in rams) / len(rams), 4)}

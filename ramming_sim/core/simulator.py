@@ -17,10 +17,14 @@ from .compiled import entry_point
 from .model import (
     N_OUT,
     OUT_CONTACT_M,
+    OUT_CONTACT_WIDTH,
     OUT_CONTACT_X,
     OUT_CRUSH_LENGTH,
+    OUT_FLOE_TOUCHING,
     OUT_FRICTION_M,
     OUT_FRICTION_X,
+    OUT_PLATE_LOAD,
+    OUT_PLATE_TOUCHING,
     OUT_PLATE_VERTICAL,
     OUT_TOUCHING,
     PLATE_BOTTOM,
@@ -48,8 +52,9 @@ class BreakEvent:
     """Bending failure of the plate (Eq. 4) and the floe it released (Eq. 5)."""
 
     time: float             # s
-    vertical_force: float   # N per m of breadth, from the plate on the ship
-    bearing_force: float    # N, P = 0.518 sigma_f h^2
+    load: float             # N, whole-ship vertical force between the plate and the ship
+    capacity: float         # N, P = 0.518 sigma_f h^2 spread over the contact width
+    contact_width: float    # m, waterline breadth of the bow at the contact
     crack_x: float          # m, new edge
     floe_length: float      # m, breaking length
     floe_id: int
@@ -76,8 +81,12 @@ class Sample:
     contact: np.ndarray     # (3,) force x, z (N/m) and pitch moment (N m/m), bow-up positive
     friction: np.ndarray    # (3,)
     plate_vertical: float   # N/m
+    plate_load: float       # N, whole-ship vertical force between the plate and the ship
+    contact_width: float    # m, waterline breadth of the bow at the plate contact (widest)
     crush_length: float     # m (A_c per m of breadth)
-    touching: bool
+    touching: bool          # ice (plate or floe) touches the ship
+    plate_touching: bool
+    floe_touching: bool
     thrust: float           # N/m applied (the argument of the call, exactly)
 
 
@@ -90,7 +99,6 @@ class Simulator:
         self.data = new_data(scenario, self.model)
         self._run_steps = None
         self._mean = np.zeros(N_OUT)
-        self._peak = np.zeros(1)
         self.sample = self._make_sample(np.zeros(N_OUT), 0.0)
         self.place_ship_for_ram()
 
@@ -108,7 +116,6 @@ class Simulator:
         self.data.q[SHIP] = (self.data.plate[PLATE_EDGE] - gap - first_touch,
                              self.hull.cg_hull[1], 0.0)
         self.data.v[SHIP] = (speed, 0.0, 0.0)
-        self._peak[0] = -np.inf
 
     def clear_floes(self):
         """Retire every floe (the paper clears the floes of one ram before the next)."""
@@ -148,8 +155,7 @@ class Simulator:
         total = None            # sums of the outputs over the calls, if more than one
         taken = 0
         while left > 0:
-            args = (self.model, self.data, thrust, left, self._mean,
-                    self.hull.stem_waterline, self._peak)
+            args = (self.model, self.data, thrust, left, self._mean)
             if self._run_steps is None:
                 self._run_steps = entry_point(run_steps, args)
             steps, reason = self._run_steps(*args)
@@ -171,15 +177,20 @@ class Simulator:
         d = self.data
         rows = d.events[:d.n_events[0]]
         d.n_events[0] = 0
-        return [BreakEvent(time=float(t), vertical_force=float(f), bearing_force=float(p),
-                           crack_x=float(x), floe_length=float(length), floe_id=int(i))
-                for t, f, p, x, length, i in rows]
+        return [BreakEvent(time=float(t), load=float(f), capacity=float(p),
+                           contact_width=float(w), crack_x=float(x), floe_length=float(length),
+                           floe_id=int(i))
+                for t, f, p, x, length, i, w in rows]
 
     def _make_sample(self, mean, thrust):
         return Sample(contact=mean[_CONTACT].copy(), friction=mean[_FRICTION].copy(),
                       plate_vertical=float(mean[OUT_PLATE_VERTICAL]),
+                      plate_load=float(mean[OUT_PLATE_LOAD]),
+                      contact_width=float(mean[OUT_CONTACT_WIDTH]),
                       crush_length=float(mean[OUT_CRUSH_LENGTH]),
-                      touching=bool(mean[OUT_TOUCHING] > 0.0), thrust=thrust)
+                      touching=bool(mean[OUT_TOUCHING] > 0.0),
+                      plate_touching=bool(mean[OUT_PLATE_TOUCHING] > 0.0),
+                      floe_touching=bool(mean[OUT_FLOE_TOUCHING] > 0.0), thrust=thrust)
 
     # --- floes ------------------------------------------------------------------------
     def add_floe(self, x, z, length, thickness, angle=0.0):
@@ -214,13 +225,18 @@ class Simulator:
         return x + math.cos(pitch) * bx - math.sin(pitch) * bz
 
     @property
-    def furthest_bow_x(self):
-        """Furthest bow x since the ship was last placed for a ram (every step counted)."""
-        return float(self._peak[0])
-
-    @property
     def plate_edge(self):
         return float(self.data.plate[PLATE_EDGE])
+
+    @property
+    def plate_top(self):
+        """Height of the intact plate's top above still water (m)."""
+        return float(self.data.plate[PLATE_TOP])
+
+    @property
+    def plate_bottom(self):
+        """Height of the plate's bottom (m, negative: below still water)."""
+        return float(self.data.plate[PLATE_BOTTOM])
 
     @property
     def plate_thickness(self):

@@ -19,8 +19,18 @@ import numpy as np
 from .births import break_plate, retire_far_floes
 from .contact import crush_plate, detect_floe_contacts
 from .hydro import floe_forces, ship_forces
+from .ice import bearing_capacity
 from .impulse import apply_impulses, correct_positions
-from .model import MAX_EVENTS, OUT_PLATE_VERTICAL, PLATE_BEARING, SHIP
+from .model import (
+    MAX_EVENTS,
+    OUT_CAPACITY,
+    OUT_CONTACT_WIDTH,
+    OUT_NORMAL_SPEED,
+    OUT_PLATE_LOAD,
+    PLATE_BEARING,
+    PLATE_SPREAD,
+    SHIP,
+)
 
 #: :func:`run_steps` stop reasons
 DONE, EVENTS_FULL, UNSTABLE = 0, 1, 2
@@ -89,20 +99,31 @@ def _integrate(m, q, v, alive, inv_mass, contacts, n_contacts, time):
 
 @njit(cache=True, inline='always')
 def _failure(m, out, plate):
-    """Stage 5: bending failure when F_z * loaded width exceeds P = 0.518 sigma_f h^2 (Eq. 4)."""
-    return out[OUT_PLATE_VERTICAL] * m.loaded_width >= plate[PLATE_BEARING]
+    """Stage 5: bending failure when the plate's load reaches its capacity (Eq. 4, spread).
+
+    The load is the vertical force the ship feels from the plate, whole
+    (``OUT_PLATE_LOAD``); the capacity (``OUT_CAPACITY``) is Kashteljan's
+    P = 0.518 sigma_f h^2 spread over the waterline breadth at the contact,
+    :func:`~ramming_sim.core.ice.bearing_capacity`.
+    """
+    load = out[OUT_PLATE_LOAD]
+    if load <= 0.0:
+        return False
+    out[OUT_CAPACITY] = bearing_capacity(plate[PLATE_BEARING], plate[PLATE_SPREAD],
+                                         out[OUT_CONTACT_WIDTH], out[OUT_NORMAL_SPEED],
+                                         m.capacity_rate)
+    return load >= out[OUT_CAPACITY]
 
 
 @njit(cache=True)
-def run_steps(m, d, thrust, n_steps, mean, bow, peak):
+def run_steps(m, d, thrust, n_steps, mean):
     """Advance up to ``n_steps``; stop early on numerical failure or a full event buffer.
 
     Each step runs the stages in their fixed order, births included;
     retirements (:func:`~ramming_sim.core.births.retire_far_floes`) run
     once per call, not per step. ``mean`` receives the mean of the step
     outputs over the steps taken (impulses count as peak forces over
-    ``impulse_duration``); ``bow`` is the body-frame point whose furthest
-    world x is kept in ``peak[0]``.
+    ``impulse_duration``).
     Returns (steps taken, reason).
     """
     world_hull = np.empty_like(m.hull)
@@ -121,9 +142,6 @@ def run_steps(m, d, thrust, n_steps, mean, bow, peak):
         if _failure(m, d.out, d.plate):
             break_plate(m, d)
         mean += d.out
-        q = d.q[SHIP]
-        x_bow = q[0] + np.cos(q[2]) * bow[0] - np.sin(q[2]) * bow[1]
-        peak[0] = max(peak[0], x_bow)
         if _unstable(d.q, d.v, d.alive):
             mean /= k + 1
             return k + 1, UNSTABLE

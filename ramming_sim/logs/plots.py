@@ -22,10 +22,8 @@ from matplotlib.patches import Polygon  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .monitoring import KNOT  # noqa: E402
-from .shiplog import NS  # noqa: E402
+from .shiplog import CUBE, NS  # noqa: E402
 
-#: visualization_msgs/Marker type of a box (the decoded messages carry no constants)
-CUBE = 1
 FILES = {'speed_pitch': 'speed_pitch.png', 'ice_force': 'ice_force.png',
          'scene': 'max_pitch_scene.png'}
 
@@ -68,27 +66,30 @@ def ice_force(log):
     return fig
 
 
-def _rotate(points, x, z, angle):
+def rotate(points, x, z, angle):
+    """Body-frame points (n, 2) turned by ``angle`` (rad, counter-clockwise), placed at (x, z)."""
     points = np.asarray(points, dtype=float)
     c, s = math.cos(angle), math.sin(angle)
     return np.column_stack([x + c * points[:, 0] - s * points[:, 1],
                             z + s * points[:, 0] + c * points[:, 1]])
 
 
+def rectangle(x, z, angle, length, height):
+    """Corners (world x, z) of a length x height box centred at (x, z), turned by ``angle``."""
+    hx, hz = 0.5 * length, 0.5 * height
+    return rotate([(-hx, -hz), (hx, -hz), (hx, hz), (-hx, hz)], x, z, angle)
+
+
 def _box(marker):
     """Corners (world x, z) of a CUBE marker: length scale.x, height scale.z, about y."""
     q = marker.pose.orientation
-    hx, hz = 0.5 * marker.scale.x, 0.5 * marker.scale.z
-    corners = [(-hx, -hz), (hx, -hz), (hx, hz), (-hx, hz)]
-    return _rotate(corners, marker.pose.position.x, marker.pose.position.z,
-                   -2.0 * math.atan2(q.y, q.w))
+    return rectangle(marker.pose.position.x, marker.pose.position.z,
+                     -2.0 * math.atan2(q.y, q.w), marker.scale.x, marker.scale.z)
 
 
-def _markers_near(log, t_ns):
+def markers_near(log, t_ns):
     """The ``floes`` MarkerArray nearest in time to ``t_ns``, or None."""
-    if log.bag is None:
-        return None
-    topic = next((n for n in log.bag.topics() if n.endswith('floes')), None)
+    topic = log.floes_topic()
     if topic is None:
         return None
     best = min(log.bag.messages([topic]), key=lambda m: abs(m.log_time - t_ns), default=None)
@@ -104,13 +105,13 @@ def scene(log):
     t_ns = int(log.t_ns[i])
     fig = Figure(figsize=(10, 4.5))
     ax = fig.subplots()
-    markers = _markers_near(log, t_ns)
+    markers = markers_near(log, t_ns)
     for marker in [] if markers is None else markers.markers:
         if marker.ns in ('floes', 'plate') and marker.type == CUBE:
             ax.add_patch(Polygon(_box(marker), closed=True, linewidth=0.6,
                                  facecolor='lightcyan' if marker.ns == 'floes' else 'aliceblue',
                                  edgecolor='steelblue', label=marker.ns))
-    hull = _rotate(log.outline, log.x[i], log.z[i], log.pitch[i])
+    hull = rotate(log.outline, log.x[i], log.z[i], log.pitch[i])
     ax.fill(hull[:, 0], hull[:, 1], color='indianred', alpha=0.8, label='ship')
     bow = log.bow_x()[i]
     ax.axhline(0.0, color='tab:blue', linewidth=0.6, label='still water')

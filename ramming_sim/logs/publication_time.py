@@ -10,9 +10,11 @@ publish period. So the simulated time of an unstamped message is the stamp
 of the last ``odom`` (the time base) published before it, which is known once
 an ``odom`` published after it has arrived (each writer's samples arrive in
 order). :class:`PublicationTime` holds unstamped messages until then, and
-keeps each time-base sample for ``hold`` after it arrived, as other readers
-may lag behind; if no later sample comes within ``hold`` of wall time (the
-sim is paused) it releases them with the latest simulated time it knows.
+keeps each time-base sample for ``hold`` (10 s) after it arrived, as other
+readers may lag behind (a recorder starved of CPU by a sim with many floes
+fell more than 1 s behind on ``thrust``); if no later sample comes within
+``hold`` of wall time (the sim is paused) it releases them with the latest
+simulated time it knows.
 """
 
 import bisect
@@ -27,7 +29,7 @@ class PublicationTime:
     returns the ``(item, log time)`` pairs it released, in arrival order.
     """
 
-    def __init__(self, hold_ns=1_000_000_000):
+    def __init__(self, hold_ns=10_000_000_000):
         self.hold_ns = hold_ns
         self._sources = []      # source stamps of the time-base messages kept, ascending
         self._times = []        # their simulated times

@@ -8,7 +8,9 @@ Where rams start, by what the log holds:
 - a campaign bag: the ram start times of its campaign record, RamEnd from
   there, so the report reproduces the campaign's arrival points exactly;
 - a live bag with the autopilot's phase: the switch to ``accelerating``; RamEnd
-  from the first sample in contact after it, as the autopilot ends its rams;
+  from the first sample in contact after it that starts a ram by the autopilot's rule
+  (:func:`~ramming_sim.control.autopilot.starts_ram`, with its default backing
+  distance), as the autopilot starts and ends its rams;
 - otherwise (a CSV, a bag without either): the first ram starts with the log,
   each next one at the first sample moving ahead faster than the ram-end speed
   after the previous end; a CSV has no ice loads, so every sample counts as
@@ -28,16 +30,21 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.ram import RamEnd
+from ..control.autopilot import AutopilotSettings, starts_ram
+from ..core.ram import SAMPLE_PERIOD, RamEnd
 from .monitoring import KNOT
 from .shiplog import NS
 
+#: the autopilot's settings a live bag's rams are split with (its defaults)
+AUTOPILOT = AutopilotSettings()
 #: the paper's ice-thickness bands, m, half-open [lo, hi)
 BANDS = ((1.8, 3.0), (3.0, 3.5), (3.5, 4.0), (4.0, 4.5), (4.5, 5.0), (5.0, 5.7))
 #: Table 3 quantities: attribute of :class:`Ram`, column title
 QUANTITIES = (('penetration', 'penetration [m]'), ('max_pitch_deg', 'max pitch [deg]'),
               ('max_speed_kt', 'max speed [kt]'), ('max_thrust_kn', 'max thrust [kN]'),
               ('thickness', 'ice thickness [m]'))
+#: ns: a log's first ram starts one sample period before its first sample
+SAMPLE_NS = round(SAMPLE_PERIOD * NS)
 MEASURED_FILE = Path(__file__).resolve().parent.parent / 'data' / 'measured_table3.csv'
 
 
@@ -48,6 +55,7 @@ class Ram:
     index: int
     first: int              # sample index of the first sample of the ram
     last: int               # sample index of the ram's end
+    start_ns: int           # stamp the ram's time counts from (the state before ``first``)
     arrival: float          # m, furthest bow x
     penetration: float      # m, nan for the first ram
     max_pitch_deg: float    # bow-up positive
@@ -94,14 +102,17 @@ def split(log):
                 ranges.append((first, last, timed_out))
         return ranges
     if log.run_ups_ns and log.touching is not None:
+        bows, reference = log.bow_x(), 0.0
         for run_up in log.run_ups_ns:
             first = _after(t_ns, run_up)
-            contact = first + int(np.argmax(log.touching[first:])) if first < len(t_ns) else 0
-            if first >= len(t_ns) or not log.touching[contact]:
+            ramming = log.touching[first:] & starts_ram(bows[first:], reference, AUTOPILOT)
+            contact = first + int(np.argmax(ramming)) if first < len(t_ns) else 0
+            if first >= len(t_ns) or not ramming[contact - first]:
                 break
             last, timed_out = _end(log, int(t_ns[contact]), contact)
             if last is not None:
                 ranges.append((first, last, timed_out))
+                reference = float(np.max(bows[contact:last + 1]))
         return ranges
     first, speed = 0, log.scenario.sim.ram_end_speed
     while first < len(t_ns):
@@ -126,13 +137,13 @@ def rams(log):
     out = []
     previous = None
     for index, (first, last, timed_out) in enumerate(split(log), start=1):
-        start_ns = int(log.t_ns[first - 1]) if first > 0 else int(log.t_ns[0]) - 1
+        start_ns = int(log.t_ns[first - 1]) if first > 0 else int(log.t_ns[0]) - SAMPLE_NS
         end_ns = int(log.t_ns[last])
         arrival = float(np.max(bow[first:last + 1]))
         readings = log.thickness.between(start_ns, end_ns)
         readings = readings[readings > 0.0]
         out.append(Ram(
-            index=index, first=first, last=last, arrival=arrival,
+            index=index, first=first, last=last, start_ns=start_ns, arrival=arrival,
             penetration=math.nan if previous is None else arrival - previous,
             max_pitch_deg=math.degrees(float(np.max(log.pitch[first:last + 1]))),
             max_speed_kt=float(np.max(log.speed[first:last + 1])) / KNOT,

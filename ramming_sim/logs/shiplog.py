@@ -28,6 +28,8 @@ from .scene import (
 )
 
 NS = 1_000_000_000
+#: visualization_msgs/Marker type of a box (the decoded messages carry no constants)
+CUBE = 1
 
 
 @dataclass
@@ -89,6 +91,12 @@ class ShipLog:
         """World x of the bow point at every sample (the arrival-point definition)."""
         sx, sz = self.stem
         return self.x + np.cos(self.pitch) * sx - np.sin(self.pitch) * sz
+
+    def floes_topic(self):
+        """The name of the bag's ``floes`` MarkerArray topic, or None (no bag, no topic)."""
+        if self.bag is None:
+            return None
+        return next((n for n in self.bag.topics() if n.endswith('floes')), None)
 
 
 def _find_namespace(topics):

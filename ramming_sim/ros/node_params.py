@@ -15,20 +15,24 @@ import os
 
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 
+from ..models import DEFAULT_MODEL, PRESETS, preset
 from ..params import Limit, ParameterError, Scenario, limit_of, names
 from ..scenario_file import DEFAULT_FILE, NODE_NAME
 
 
 @dataclass(frozen=True)
 class Setting:
-    """A node setting that is not physics: default, and limit (None for a boolean)."""
+    """A node setting that is not physics: default, and limit (None for a boolean or a choice)."""
 
     default: object
     limit: Limit | None
     description: str = ''
+    choices: tuple = ()
 
 
 NODE_SETTINGS = {
+    'model': Setting(DEFAULT_MODEL, None, 'model preset (docs/model.md): the modelling choices '
+                     'that are not given explicitly; read-only', choices=tuple(PRESETS)),
     'publish_rate': Setting(100.0, Limit(0.0, 2000.0, 'Hz',
                                          'rate of odom, pitch, ice_force, thrust and /clock '
                                          'per simulated second')),
@@ -77,7 +81,12 @@ def descriptor(name):
     """ParameterDescriptor with the unit and range in the description and a float range."""
     lim = limit(name)
     if lim is None:
-        return ParameterDescriptor(name=name, description=NODE_SETTINGS[name].description)
+        setting = NODE_SETTINGS[name]
+        if setting.choices:
+            return ParameterDescriptor(
+                name=name, read_only=True,
+                description=f'{setting.description}; one of {", ".join(setting.choices)}')
+        return ParameterDescriptor(name=name, description=setting.description)
     return ParameterDescriptor(
         name=name, description=f'{lim.description} [{lim.unit}], range {lim.text()}',
         floating_point_range=[FloatingPointRange(from_value=lim.low, to_value=lim.high,
@@ -99,7 +108,11 @@ def validate(values):
     """Check every node parameter in ``values``; return the :class:`Scenario` they make."""
     for name, setting in NODE_SETTINGS.items():
         value = values[name]
-        if setting.limit is None:
+        if setting.choices:
+            if value not in setting.choices:
+                raise ParameterError(f'{name} = {value!r}: expected one of '
+                                     f'{", ".join(setting.choices)}')
+        elif setting.limit is None:
             if not isinstance(value, bool):
                 raise ParameterError(f'{name}: expected true or false, got {value!r}')
         elif isinstance(value, bool) or not isinstance(value, float):
@@ -139,6 +152,8 @@ def declare(node):
         raise ParameterError(f'{unknown[0]}: unknown parameter of node {NODE_NAME} '
                              f'(see docs/ros_interface.md)')
     values = defaults()
+    model = given.get('model', DEFAULT_MODEL)
+    values.update(preset(model) if isinstance(model, str) else {})
     values.update({n: coerce(n, v) for n, v in given.items() if n in values})
     scenario = validate(values)
     for name in all_names():

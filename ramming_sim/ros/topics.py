@@ -60,6 +60,9 @@ CLOCK_QOS = Qos(depth=1)
 #: CPU while the sim publishes a burst of periods gets a sample lost in transport resent
 #: instead of overwritten in the writer's history
 STATE_QOS = Qos(depth=1000)
+#: the floe markers keep 10 s of their 10 Hz too: with the paper model's many floes a
+#: starved recorder fell three MarkerArrays behind a depth of 10 in a demo
+SCENE_QOS = Qos(depth=100)
 
 
 @dataclass(frozen=True)
@@ -84,7 +87,7 @@ def topic_table(publish_rate=100.0):
         Topic('ice_force/friction', WrenchStamped, publish_rate, STATE_QOS),
         Topic('thrust', Float64, publish_rate, STATE_QOS),
         Topic('ice_thickness', Float64, ICE_THICKNESS_RATE),
-        Topic('floes', MarkerArray, FLOES_RATE),
+        Topic('floes', MarkerArray, FLOES_RATE, SCENE_QOS),
         Topic('diagnostics', DiagnosticArray, DIAGNOSTICS_RATE, live_only=True),
     )
 
