@@ -38,8 +38,9 @@ def test_ice_must_be_lighter_than_water():
 
 
 def test_model_preset_from_flag_or_file_and_explicit_values_win(tmp_path):
+    node_settings = set(read_parameters(DEFAULT_FILE)) - set(names())
     for name, values in PRESETS.items():
-        scenario = load_scenario(DEFAULT_FILE, model=name)
+        scenario = load_scenario(DEFAULT_FILE, allowed_extra=node_settings, model=name)
         assert all(scenario.flat()[k] == v for k, v in values.items())
     path = tmp_path / 'scenario.yaml'
     path.write_text('/**/ramming_sim:\n  ros__parameters:\n    model: paper\n'
@@ -47,4 +48,4 @@ def test_model_preset_from_flag_or_file_and_explicit_values_win(tmp_path):
     assert load_scenario(str(path)).ice.capacity_rate == 0.5
     assert load_scenario(str(path), {'ice.capacity_rate': 2.0}).ice.capacity_rate == 2.0
     with pytest.raises(ParameterError, match="model = 'nope'.*known: paper"):
-        load_scenario(DEFAULT_FILE, model='nope')
+        load_scenario(DEFAULT_FILE, allowed_extra=node_settings, model='nope')

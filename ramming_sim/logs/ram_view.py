@@ -14,9 +14,9 @@ draws the same figures from either source.
   seat, its top is level). The events come from the core's
   :class:`~ramming_sim.core.ledger.RamLedger` fed with the log's samples; a bag
   does not say what touches the ship, so the feed is derived: a nonzero
-  ``ice_force`` is a touch; a floe id new to the ram in the markers is a
-  bending failure at that marker's stamp (up to 0.1 s after the core's); a
-  touch while the stem is within ``PLATE_REACH`` behind the current plate
+  ``ice_force`` is a touch; a floe id new to the ram in the markers (not
+  alive at its start) is a bending failure at that marker's stamp (up to 0.1 s
+  after the core's); a touch while the stem is within ``PLATE_REACH`` behind the current plate
   edge, or ahead of it, is the plate touching, any other touch a floe.
 """
 
@@ -123,7 +123,9 @@ def _events(log, ram, frames):
     """
     bow = log.bow_x()
     ledger = RamLedger(ram.start_ns / NS)
-    seen, k, edge = set(), 0, frames[0][1].plate_edge if frames else math.inf
+    # the floes alive when the ram starts (a live bag's channel) are not its failures
+    seen = set(frames[0][2]) if frames else set()
+    k, edge = 0, frames[0][1].plate_edge if frames else math.inf
     for i in range(ram.first, ram.last + 1):
         failures = []
         while k < len(frames) and frames[k][0] <= log.t_ns[i]:
