@@ -27,7 +27,7 @@ SECONDS = 3.0
 PERIOD_NS = 10_000_000
 COUNT = int(SECONDS * 1e9 / PERIOD_NS)
 X_STEP = 0.05       # m of odometry x per message: its index
-DELAY = 2.0         # s wall for discovery before the first message
+DELAY = 5.0         # s wall for discovery before the first message (2 s was short under load)
 
 
 def make_bag(path):
