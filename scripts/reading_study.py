@@ -1,7 +1,8 @@
 """The paper's open readings, side by side (the model card's study tables).
 
-For each reading (a set of parameter values): the events of the first ram and of
-the first ram that breaks in the paper's 4.5 m case (40 kN/m, 5.0 m/s), then a
+For each reading (a set of parameter values): the first ram's event times in the
+paper's 4.5 m case (40 kN/m, 5.0 m/s; first contact, failure, floe on the hull, new
+edge, its failure, floes broken), then a
 campaign per ice thickness of the paper's protocol (thrust 35, 35, 40, 40, 45 kN/m
 for 3.0 ... 5.0 m) with floes broken per ram, rams timed out, average penetration
 (rams 2..n) and average max pitch, as Markdown tables.
