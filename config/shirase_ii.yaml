@@ -1,8 +1,9 @@
 # Shirase II in plate ice: the single scenario file of ramming_sim.
 # Read by the sim node (--ros-args --params-file) and by `ramming-sim campaign`.
 # Units are SI unless a name says otherwise; see docs/model.md for each choice.
-# The modelling choices (ship.contact_width, ice.capacity_rate) come from the model
-# preset (`model:` below the node, or `--model`; default paper) unless set here.
+# The modelling choices (ship.contact_width, ship.flank_crushing, ice.capacity_rate,
+# ice.edge_capacity_coefficient) come from the model preset (`model:` below the node,
+# or `--model`: paper, the default, or extended) unless set here.
 /**/ramming_sim:
   ros__parameters:
     ship:
@@ -20,6 +21,7 @@
       pitch_damping_ratio: 0.1     # fraction of critical
       resistance_coefficient: 1460.0   # N s^2/m^2 per m breadth: 1250 kN at 10.75 kt
       waterline_entrance_angle_deg: 30.0   # deg, half-angle of the bow waterlines at the stem
+      flare_angle_deg: 30.0        # deg from vertical, bow sections (extended model's flanks)
     ice:
       thickness: 4.0               # m
       density: 916.0               # kg/m^3

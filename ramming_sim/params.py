@@ -32,6 +32,13 @@ class Limit:
         left = '(' if self.low_open else '['
         return f'{left}{self.low:g}, {self.high:g}]'
 
+    def check(self, value, name):
+        """``value`` if it is finite and admitted, else ParameterError naming ``name``."""
+        if not math.isfinite(value) or not self.admits(value):
+            raise ParameterError(f'{name} = {value!r} is outside the allowed range '
+                                 f'{self.text()} {self.unit} ({self.description})')
+        return value
+
 
 def _p(default, low, high, unit, description, low_open=True):
     """A dataclass field carrying its allowed range as metadata."""
@@ -50,11 +57,7 @@ class _Validated:
             name = f'{self.GROUP}.{f.name}'
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ParameterError(f'{name}: expected a number, got {value!r}')
-            limit = f.metadata['limit']
-            if not math.isfinite(value) or not limit.admits(value):
-                raise ParameterError(
-                    f'{name} = {value!r} is outside the allowed range {limit.text()} '
-                    f'{limit.unit} ({limit.description})')
+            f.metadata['limit'].check(value, name)
             object.__setattr__(self, f.name, float(value))
 
 
@@ -95,6 +98,13 @@ class ShipParams(_Validated):
                               'which breadth carries the 2D contact force: 1 = the waterline '
                               "breadth of the bow at each contact column (3D-consistent), 0 = "
                               "the whole breadth (the paper's strip)", low_open=False)
+    flank_crushing: float = _p(0.0, 0.0, 1.0, '1',
+                               "1 = the bow's flared sides crush the ice beside the stem as "
+                               'the waterlines widen aft (needs contact_width 1), 0 = the '
+                               "paper's stem only", low_open=False)
+    flare_angle_deg: float = _p(30.0, 0.0, 80.0, 'deg',
+                                "flare of the bow's sides from the vertical in a transverse "
+                                'section (flank_crushing)', low_open=False)
 
 @dataclass(frozen=True)
 class IceParams(_Validated):
@@ -116,6 +126,11 @@ class IceParams(_Validated):
                               'rate effect on the bearing capacity: P times 1 + c |v_n|^0.4 '
                               '(v_n in m/s, c = 1.5 in the Aalto level-ice code, 0 = none)',
                               low_open=False)
+    edge_capacity_coefficient: float = _p(
+        0.0, 0.0, 20.0, '1',
+        "0 = Kashteljan's P spread over the contact width (the paper's plate); above 0 = "
+        'C_f of the wedge-failure law C_f sigma_f h^2 for the straight edge (Su et al. 2010: '
+        '3.1)', low_open=False)
 
 
 @dataclass(frozen=True)
@@ -166,10 +181,7 @@ RAM_THRUST = Limit(0.0, 200.0, 'kN per m of breadth', 'constant thrust of a ram'
 
 def check_ram_thrust(value, name='thrust'):
     """``value`` (kN/m) if it is a finite thrust within :data:`RAM_THRUST`, else ParameterError."""
-    if not math.isfinite(value) or not RAM_THRUST.admits(value):
-        raise ParameterError(f'{name} = {value!r} is outside the allowed range '
-                             f'{RAM_THRUST.text()} {RAM_THRUST.unit} ({RAM_THRUST.description})')
-    return value
+    return RAM_THRUST.check(value, name)
 
 
 GROUPS = {'ship': ShipParams, 'ice': IceParams, 'water': WaterParams, 'sim': SimParams}

@@ -91,3 +91,34 @@ def test_waterline_contact_carries_sigma_c_times_the_planform_area():
         assert breadth * sim.sample.contact[1] == pytest.approx(0.7e6 * area, rel=0.08), depth
         width = breadth * (2 * depth / entrance - (depth / entrance) ** 2)
         assert sim.sample.contact_width == pytest.approx(width, rel=0.05)
+
+
+@pytest.mark.parametrize('flare_deg', [0.0, 30.0])
+def test_flanks_make_the_horizontal_load_sigma_c_times_the_section_at_the_edge(flare_deg):
+    """Divergence theorem: under a uniform sigma_c the horizontal load is sigma_c A_x.
+
+    A_x is the bow's transverse section at the ice edge inside the ice: for a
+    stem at theta crossed by d, top breadth b(d), depth d tan(theta), sides
+    flared psi from the vertical: A_x = d tan(theta) b(d) - (d tan(theta))^2 tan(psi).
+    The vertical load stays sigma_c times the planform, and the plate takes it.
+    """
+    breadth, entrance = 28.0, 28.0 / math.tan(math.radians(30.0))
+    tan_t, tan_p = math.tan(math.radians(19.0)), math.tan(math.radians(flare_deg))
+    for depth in (0.5, 1.0, 2.0):
+        sim = _stem_in_corner(depth, **{'ship.contact_width': 1.0, 'ship.flank_crushing': 1.0,
+                                        'ship.flare_angle_deg': flare_deg})
+        sim.advance(1, 0.0)
+        top = breadth * (2 * depth / entrance - (depth / entrance) ** 2)
+        section = depth * tan_t * top - (depth * tan_t) ** 2 * tan_p
+        assert -breadth * sim.sample.contact[0] == pytest.approx(0.7e6 * section, rel=0.05)
+        planform = breadth * (depth ** 2 / entrance - depth ** 3 / (3 * entrance ** 2))
+        assert breadth * sim.sample.contact[1] == pytest.approx(0.7e6 * planform, rel=0.08)
+        vertical = breadth * (sim.sample.contact[1] + sim.sample.friction[1])
+        assert sim.sample.plate_load == pytest.approx(vertical, rel=1e-9)
+
+
+def test_flanks_carry_nothing_while_the_hull_backs_out():
+    sim = _stem_in_corner(1.0, vx=-1.0, **{'ship.contact_width': 1.0,
+                                          'ship.flank_crushing': 1.0})
+    sim.advance(1, 0.0)
+    assert sim.sample.contact[0] == 0.0 and sim.sample.friction[0] == 0.0

@@ -86,8 +86,8 @@ def test_spread_capacity_joins_kashteljan_and_the_beam():
             2.5 * bearing_capacity(p, b0, 28.0))
 
 
-def test_parabolic_waterline():
-    from ramming_sim.core.ice import waterline_breadth
+def test_parabolic_waterline_and_its_slope():
+    from ramming_sim.core.ice import waterline_breadth, waterline_slope
     entrance = 28.0 / math.tan(math.radians(30.0))
     assert waterline_breadth(0.0, 28.0, entrance) == 0.0
     assert waterline_breadth(entrance, 28.0, entrance) == 28.0
@@ -95,3 +95,23 @@ def test_parabolic_waterline():
     ds = 1e-6
     slope = waterline_breadth(ds, 28.0, entrance) / ds / 2.0
     assert slope == pytest.approx(math.tan(math.radians(30.0)), rel=1e-4)
+    for s in (1.0, 20.0, 40.0):
+        numeric = (waterline_breadth(s + ds, 28.0, entrance)
+                   - waterline_breadth(s - ds, 28.0, entrance)) / (2 * ds)
+        assert waterline_slope(s, 28.0, entrance) == pytest.approx(numeric, rel=1e-5)
+    assert waterline_slope(entrance + 1.0, 28.0, entrance) == 0.0
+
+
+def test_wedge_capacity_of_the_straight_edge_ignores_the_width():
+    """Su et al. (2010): C_f (theta / pi)^2 sigma_f h^2 with theta = pi, any contact width."""
+    from ramming_sim.core.ice import bearing_capacity, edge_capacity, spread_width
+    from ramming_sim.params import IceParams, WaterParams
+    water = WaterParams()
+    for h in (3.0, 4.5):
+        wedge, spread = edge_capacity(IceParams(thickness=h, edge_capacity_coefficient=3.1),
+                                      water)
+        assert wedge == pytest.approx(3.1 * 0.5e6 * h ** 2)
+        assert bearing_capacity(wedge, spread, 0.0) == bearing_capacity(wedge, spread, 28.0)
+        assert wedge / bearing_force(0.5e6, h) == pytest.approx(3.1 / 0.518)
+        assert edge_capacity(IceParams(thickness=h), water) == pytest.approx(
+            (bearing_force(0.5e6, h), spread_width(h, E, RHO_W, G)))

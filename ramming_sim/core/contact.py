@@ -16,6 +16,7 @@ circles of one pair are merged into one contact point and normal.
 from numba import njit
 import numpy as np
 
+from .flank import flank_load
 from .geometry import box_distance, cross, point_velocity
 from .ice import waterline_breadth
 from .model import (
@@ -92,6 +93,23 @@ def front_at_height(world_hull, z):
 
 
 @njit(cache=True, inline='always')
+def _add_flank_load(m, out, u, width, rx, z_hull, z_ship, z_top, z_bottom, vx, vz):
+    """Add the flanks' load of one station (:mod:`~ramming_sim.core.flank`); its bottom breadth.
+
+    Per metre of breadth into the ship's outputs; the vertical part also
+    into the plate's load (Newton's third law).
+    """
+    fx, fz, gx, gz, z_centre, bottom, area = flank_load(m, u, width, z_hull, z_top,
+                                                        z_bottom, vx, vz)
+    if area > 0.0:
+        per = 1.0 / m.breadth
+        add_ship_load(out, rx, z_centre - z_ship, fx * per, fz * per, gx * per, gz * per)
+        out[OUT_PLATE_VERTICAL] += (fz + gz) * per
+        out[OUT_CRUSH_LENGTH] += area * per
+    return bottom
+
+
+@njit(cache=True, inline='always')
 def crush_plate(m, q, v, plate, columns, world_hull, out):
     """Crushing force of the plate ice on the ship (Eqs. 1-3), and ice consumption.
 
@@ -111,7 +129,9 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
     For a bow whose waterlines are the design waterline shifted along the
     stem, this is the exact 3D crushing force: its vertical part is sigma_c
     times the planform area in contact, its horizontal part tan(theta) times
-    that (docs/model.md).
+    that (docs/model.md). With ``flank_crushing``, the bow's flared sides
+    crush the ice beside it too (:mod:`~ramming_sim.core.flank`): the bottom
+    keeps its flat breadth and the sides add a horizontal load.
     The ship's equations take it per metre of breadth (times b / B); the
     plate takes the whole of it (``OUT_PLATE_LOAD``, N): Newton's third law.
     ``OUT_CONTACT_WIDTH`` is the widest b in contact, ``OUT_NORMAL_SPEED``
@@ -163,21 +183,25 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
         vx, vz = point_velocity(v, SHIP, rx, rz)
         out[OUT_TOUCHING] = 1.0
         out[OUT_PLATE_TOUCHING] = 1.0
-        v_n = vx * nx + vz * nz
-        if v_n < 0.0:
-            continue
         if m.contact_width > 0.0:
             width = waterline_breadth(front - x, m.breadth, m.entrance_length)
         else:
             width = m.breadth
-        share = width / m.breadth
+        bottom = width
+        if m.flank_crushing > 0.0 and m.contact_width > 0.0:
+            bottom = _add_flank_load(m, out, front - x, width, rx, z_hull, q[SHIP, 1],
+                                     plate[PLATE_TOP], zbot, vx, vz)
+        v_n = vx * nx + vz * nz
+        if v_n < 0.0:
+            continue
+        share, share_bottom = width / m.breadth, bottom / m.breadth
         out[OUT_CONTACT_WIDTH] = max(out[OUT_CONTACT_WIDTH], width)
         slide = vx * ux + vz * uz
         scale = min(abs(slide) / m.friction_speed, 1.0) * (1.0 if slide > 0.0 else -1.0)
-        cx, cz = share * fx, share * fz
-        gx = share * friction_force * scale * ux
-        gz = share * friction_force * scale * uz
-        out[OUT_CRUSH_LENGTH] += share * crushed
+        cx, cz = share_bottom * fx, share_bottom * fz
+        gx = share_bottom * friction_force * scale * ux
+        gz = share_bottom * friction_force * scale * uz
+        out[OUT_CRUSH_LENGTH] += share_bottom * crushed
         add_ship_load(out, rx, rz, cx, cz, gx, gz)
         out[OUT_PLATE_VERTICAL] += cz + gz
         out[OUT_NORMAL_SPEED] += v_n * share

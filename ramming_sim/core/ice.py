@@ -58,6 +58,26 @@ def spread_width(thickness, youngs_modulus, water_density, gravity):
     return bearing_force(1.0, 1.0) / line_capacity(1.0, 1.0, lc)
 
 
+#: C_f of Su, Riska and Moan (2010): a wedge of opening angle theta breaks under a vertical
+#: force C_f (theta / pi)^2 sigma_f h^2, C_f fitted to Lindqvist's (1989) tests
+WEDGE_COEFFICIENT = 3.1
+
+
+def edge_capacity(ice, water):
+    """(capacity at zero width (N), spread width b0 (m)) of the plate edge, the plate row's pair.
+
+    ``ice.edge_capacity_coefficient`` 0: Kashteljan's P (Eq. 4) spread by
+    P (1 + b / b0) (:func:`spread_width`), the paper's plate. Above 0: the
+    wedge-failure law of Su et al. (2010), C_f (theta / pi)^2 sigma_f h^2,
+    for the straight edge of the plate (theta = pi) that a bow loads along
+    its whole contact: C_f sigma_f h^2 whatever the width (b0 infinite).
+    """
+    if ice.edge_capacity_coefficient > 0.0:
+        return ice.edge_capacity_coefficient * ice.flexural_strength * ice.thickness ** 2, math.inf
+    return (bearing_force(ice.flexural_strength, ice.thickness),
+            spread_width(ice.thickness, ice.youngs_modulus, water.density, water.gravity))
+
+
 @njit(cache=True, inline='always')
 def bearing_capacity(bearing, spread, width, normal_speed=0.0, rate=0.0):
     """Capacity (N) of the plate edge under a load spread over ``width`` (m).
@@ -87,3 +107,11 @@ def waterline_breadth(s, breadth, entrance):
         return breadth
     u = 1.0 - s / entrance
     return breadth * (1.0 - u * u)
+
+
+@njit(cache=True, inline='always')
+def waterline_slope(s, breadth, entrance):
+    """d(breadth)/ds of the parabolic bow waterline at ``s`` metres behind the stem (1)."""
+    if s <= 0.0 or s >= entrance:
+        return 0.0
+    return 2.0 * breadth * (1.0 - s / entrance) / entrance

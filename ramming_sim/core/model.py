@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .hull import build_hull
-from .ice import bearing_force, breaking_length, entrance_length, freeboard, spread_width
+from .ice import breaking_length, edge_capacity, entrance_length, freeboard
 
 SHIP = 0
 #: index of the plate as the second body of a contact
@@ -54,6 +54,10 @@ class Model(NamedTuple):
     entrance_length: float      # m, length over which the waterline widens to B
     contact_width: float        # 1: forces over the waterline breadth at the contact, 0: over B
     capacity_rate: float        # c of the rate factor 1 + c |v_n|^0.4 on the capacity
+    flank_crushing: float       # 1: the bow's flared sides crush the ice beside it, 0: off
+    flare_tan: float            # tan, cos, sin of the sides' flare from the vertical
+    flare_cos: float
+    flare_sin: float
     # ice material
     ice_density: float
     compressive_strength: float
@@ -121,7 +125,10 @@ def build_model(scenario):
             max(hull.pitch_stiffness, 0.0) * hull.inertia),
         resistance=ship.resistance_coefficient, breadth=ship.breadth,
         entrance_length=entrance_length(ship), contact_width=ship.contact_width,
-        capacity_rate=ice.capacity_rate,
+        capacity_rate=ice.capacity_rate, flank_crushing=ship.flank_crushing,
+        flare_tan=math.tan(math.radians(ship.flare_angle_deg)),
+        flare_cos=math.cos(math.radians(ship.flare_angle_deg)),
+        flare_sin=math.sin(math.radians(ship.flare_angle_deg)),
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
         friction=ice.friction, restitution=ice.restitution,
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
@@ -160,7 +167,7 @@ def new_data(scenario, model):
 def plate_row(ice, water, edge_x):
     """The ``plate`` row of an intact plate of the given ice with its edge at ``edge_x``."""
     top = freeboard(ice.thickness, ice.density, water.density)
-    return (edge_x, top, top - ice.thickness, ice.thickness,
-            bearing_force(ice.flexural_strength, ice.thickness),
+    capacity, spread = edge_capacity(ice, water)
+    return (edge_x, top, top - ice.thickness, ice.thickness, capacity,
             breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity),
-            spread_width(ice.thickness, ice.youngs_modulus, water.density, water.gravity))
+            spread)

@@ -9,8 +9,9 @@ Run as ``recorder --ros-args -p output:=run``: writes ``run/run_0.mcap`` and
 - ``topics`` (string array): topics to record; default the sim's topic table,
   ``/thrust_cmd`` and ``/autopilot/phase``. Types of other names are taken
   from the graph when they appear;
-- ``queue_depth`` (int, 1000): subscription depth, seconds of 100 Hz topics, so
-  nothing is dropped while a chunk is compressed;
+- ``queue_depth`` (int, 10000): subscription depth, 100 s of the 100 Hz topics, so
+  nothing is dropped while the recorder is starved of CPU (1000 lost 16 messages
+  in a demo at real-time factor 3 on a loaded machine);
 - ``chunk_size`` (int, bytes), ``compression`` (zstd, lz4 or none).
 
 Messages are received serialized and written as they are. Log time is
@@ -202,7 +203,7 @@ def record(node, stop):
     node.declare_parameter('output', '')
     node.declare_parameter('overwrite', False)
     node.declare_parameter('topics', sorted(known_topics()))
-    node.declare_parameter('queue_depth', 1000)
+    node.declare_parameter('queue_depth', 10000)
     node.declare_parameter('chunk_size', CHUNK_SIZE)
     node.declare_parameter('compression', 'zstd')
     value = {n: node.get_parameter(n).value for n in (

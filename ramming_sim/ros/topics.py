@@ -55,14 +55,15 @@ class Qos:
 
 DEFAULT_QOS = Qos()
 CLOCK_QOS = Qos(depth=1)
-#: the ship-state topics keep 10 s of 100 Hz history (2 s of wall time at the demo's
-#: real-time factor 5): a reliable subscriber (the recorder, the autopilot) starved of
+#: the ship-state topics keep 100 s of 100 Hz history (33 s of wall time at the demo's
+#: real-time factor 3): a reliable subscriber (the recorder, the autopilot) starved of
 #: CPU while the sim publishes a burst of periods gets a sample lost in transport resent
-#: instead of overwritten in the writer's history
-STATE_QOS = Qos(depth=1000)
-#: the floe markers keep 10 s of their 10 Hz too: with the paper model's many floes a
+#: instead of overwritten in the writer's history (1000 lost 16 pitch messages in a
+#: CI demo on a loaded machine)
+STATE_QOS = Qos(depth=10000)
+#: the floe markers keep 100 s of their 10 Hz too: with the paper model's many floes a
 #: starved recorder fell three MarkerArrays behind a depth of 10 in a demo
-SCENE_QOS = Qos(depth=100)
+SCENE_QOS = Qos(depth=1000)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,68 @@
+"""Flank crushing: the ice the bow's sides crush as the waterlines widen aft (extended model).
+
+The 2D profile is the bow's centreline (stem and keel). A real bow is a
+solid whose transverse sections widen upward and aft. Here a section at a
+station ``u`` metres behind the bow's front at the ice top is a trapezoid:
+top breadth b(u) (the parabolic waterline, :func:`~ramming_sim.core.ice.
+waterline_breadth`), sides flared at psi from the vertical, flat bottom on the
+centreline profile. Under a uniform crushing pressure sigma_c (the paper's
+Eq. 1), the force on the hull is sigma_c times the projections of the wetted
+surface in contact (divergence theorem, docs/model.md, "Flank crushing"):
+
+- horizontal, per station of length s: sigma_c s b'(u) h_f, aft, where h_f
+  is the height of the sides in contact: the sides widen aft, so they crush
+  the ice beside the bow as it advances. The stem alone gives tan(theta)
+  times the vertical force; the flanks add this, which does not lift the
+  ship: the horizontal energy sink of a real bow (Lindqvist 1989, Riska
+  1997, Su et al. 2010 load every waterline point, not the stem only);
+- vertical: sigma_c s (b - b_bottom) with b_bottom = b - 2 h_f tan(psi); with
+  the bottom's sigma_c s b_bottom, the vertical load is sigma_c s b as in the
+  waterline reading, so the plate's load and capacity are unchanged;
+- friction f N along the sliding, N the normal force on both sides:
+  sigma_c 2 s h_f / (cos(alpha) cos(psi)), alpha the waterline angle.
+
+The sides press while the hull moves into the ice beside it: v . n > 0 for
+the outward side normal n = (sin(alpha) cos(psi), -sin(psi)) in the
+vertical plane (forward and down); crushing is plastic and never pulls.
+"""
+
+import math
+
+from numba import njit
+
+from .ice import waterline_slope
+
+
+@njit(cache=True, inline='always')
+def flank_load(m, u, breadth, z_hull, z_top, z_bottom, vx, vz):
+    """Forces of one station's flanks on the ship, whole ship (N), and its bottom breadth.
+
+    ``u``: station behind the front at the ice top (m); ``breadth``: the
+    waterline breadth there; ``z_hull``: the centreline bottom; ``z_top`` and
+    ``z_bottom``: the ice; (vx, vz) the hull's velocity there. Returns
+    (fx, fz, gx, gz, z_centre, bottom breadth, contact area): crushing and
+    friction force, the height where they act, the breadth of the flat bottom
+    and the sides' area in contact (m^2).
+    """
+    wet = z_top - max(z_hull, z_bottom)
+    if wet <= 0.0 or breadth <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
+    height = wet
+    if m.flare_tan > 0.0:
+        height = min(wet, 0.5 * breadth / m.flare_tan)
+    bottom = breadth - 2.0 * height * m.flare_tan
+    slope = waterline_slope(u, m.breadth, m.entrance_length)
+    half = 0.5 * slope
+    sin_a, cos_a = half / math.sqrt(1.0 + half * half), 1.0 / math.sqrt(1.0 + half * half)
+    if vx * sin_a * m.flare_cos - vz * m.flare_sin <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
+    s, sigma = m.column_spacing, m.compressive_strength
+    fx = -sigma * s * slope * height
+    fz = sigma * s * 2.0 * height * m.flare_tan
+    area = 2.0 * s * height / (cos_a * m.flare_cos)
+    speed = math.hypot(vx, vz)
+    gx = gz = 0.0
+    if speed > 0.0:
+        friction = m.friction * sigma * area * min(speed / m.friction_speed, 1.0) / speed
+        gx, gz = -friction * vx, -friction * vz
+    return fx, fz, gx, gz, z_top - 0.5 * height, bottom, area
