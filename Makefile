@@ -5,7 +5,7 @@ STAMP := $(VENV)/.stamp
 DEPS_STAMP := $(VENV)/.requirements.stamp
 KERNELS_STAMP := $(VENV)/.kernels.stamp
 
-.PHONY: venv run test lint bench clean
+.PHONY: venv run test test-fast lint bench clean
 
 venv: $(KERNELS_STAMP)
 
@@ -37,6 +37,12 @@ test: venv
 	else \
 		scripts/run_tests.sh; \
 	fi
+
+# The pure tiers: core, params, logs and CLI tests that start no ROS process and run
+# no long campaign (markers `ros` and `slow`, pyproject.toml).
+test-fast: venv
+	$(VENV)/bin/ruff check ramming_sim test bench
+	$(VENV)/bin/python -m pytest -q -m 'not ros and not slow' test
 
 lint: venv
 	$(VENV)/bin/ruff check ramming_sim test bench

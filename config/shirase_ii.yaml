@@ -2,8 +2,8 @@
 # Read by the sim node (--ros-args --params-file) and by `ramming-sim campaign`.
 # Units are SI unless a name says otherwise; see docs/model.md for each choice.
 # The modelling choices (ship.contact_width, ship.flank_crushing, ice.capacity_rate,
-# ice.edge_capacity_coefficient) come from the model preset (`model:` below the node,
-# or `--model`: paper, the default, or extended) unless set here.
+# ice.edge_capacity_coefficient, ice.plate_flexure) come from the model preset
+# (`model:` below the node, or `--model`: paper, the default, or extended) unless set here.
 /**/ramming_sim:
   ros__parameters:
     ship:

@@ -11,12 +11,15 @@ from .params import ParameterError
 #: model name -> {dotted parameter name: value}
 PRESETS = {
     'paper': {'ship.contact_width': 0.0, 'ice.capacity_rate': 1.5,
-              'ship.flank_crushing': 0.0, 'ice.edge_capacity_coefficient': 0.0},
+              'ship.flank_crushing': 0.0, 'ice.edge_capacity_coefficient': 0.0,
+              'ice.plate_flexure': 0.0},
     # beyond the paper (docs/model.md, "The extended model"): the 3D bow's loads, its
-    # flared sides crushing the ice beside the stem, and the wedge-failure capacity of
-    # the straight plate edge (Su et al. 2010); every value from the literature, none tuned
+    # flared sides crushing the ice beside the stem, the wedge-failure capacity of the
+    # straight plate edge (Su et al. 2010) and the plate's flexure before failure; every
+    # value from the literature or derived, none fitted
     'extended': {'ship.contact_width': 1.0, 'ice.capacity_rate': 1.5,
-                 'ship.flank_crushing': 1.0, 'ice.edge_capacity_coefficient': 3.1},
+                 'ship.flank_crushing': 1.0, 'ice.edge_capacity_coefficient': 3.1,
+                 'ice.plate_flexure': 1.0},
 }
 DEFAULT_MODEL = 'paper'
 

@@ -131,6 +131,10 @@ class IceParams(_Validated):
         "0 = Kashteljan's P spread over the contact width (the paper's plate); above 0 = "
         'C_f of the wedge-failure law C_f sigma_f h^2 for the straight edge (Su et al. 2010: '
         '3.1)', low_open=False)
+    plate_flexure: float = _p(0.0, 0.0, 1.0, '1',
+                              '1 = the plate edge deflects under the load as a beam on an '
+                              'elastic foundation (extended model), 0 = a rigid edge (the paper)',
+                              low_open=False)
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ def _run(args, **kwargs):
                           env={**os.environ, 'PYTHONHASHSEED': 'random'}, **kwargs)
 
 
+@pytest.mark.slow
 def test_campaign_json_has_the_documented_fields():
     done = _run(QUICK)
     assert done.returncode == 0, done.stderr
@@ -43,12 +44,14 @@ def test_campaign_json_has_the_documented_fields():
         assert kinds.count('max_pitch') == kinds.count('first_contact') == 1
 
 
+@pytest.mark.slow
 def test_same_input_gives_byte_identical_json_in_two_processes():
     first, second = _run(QUICK), _run(QUICK)
     assert first.returncode == second.returncode == 0
     assert first.stdout == second.stdout
 
 
+@pytest.mark.slow
 def test_history_csv_has_the_time_history(tmp_path):
     path = tmp_path / 'h.csv'
     done = _run(['campaign', '--thickness', '5', '--rams', '1', '--history', str(path)])

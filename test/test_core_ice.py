@@ -35,6 +35,8 @@ def test_freeboard_of_floating_plate():
 def _beam_edge_moment(n=6001, length=12.0):
     """Largest |M| / (Q / lambda) of a semi-infinite beam on a Winkler foundation, end load Q.
 
+    Also where it lies, and the end's deflection in units of Q lambda / k (its size).
+
     Finite differences of EI w'''' + k w = 0 with lambda = 1 (EI = 1, k = 4), a free
     end loaded by a unit shear force (M = 0, V = 1), the far end clamped at rest.
     """
@@ -54,13 +56,13 @@ def _beam_edge_moment(n=6001, length=12.0):
         b[i] -= row[0] * 2.0 * h ** 3
     w = np.linalg.solve(a, b)
     moment = -(w[2:] - 2.0 * w[1:-1] + w[:-2]) / h ** 2
-    return np.max(np.abs(moment)), np.argmax(np.abs(moment)) * h + h
+    return np.max(np.abs(moment)), np.argmax(np.abs(moment)) * h + h, abs(w[0]) * 4.0
 
 
 def test_line_capacity_is_that_of_the_beam_behind_eq_5():
     """Q_f: the end load whose largest moment (at the breaking length) is sigma_f h^2 / 6."""
     from ramming_sim.core.ice import EDGE_MOMENT, line_capacity
-    moment, where = _beam_edge_moment()
+    moment, where, _ = _beam_edge_moment()
     assert moment == pytest.approx(EDGE_MOMENT, rel=2e-3)
     assert where == pytest.approx(math.pi / 4, abs=0.01)
     lc = characteristic_length(4.5, E, RHO_W, G)
@@ -115,3 +117,71 @@ def test_wedge_capacity_of_the_straight_edge_ignores_the_width():
         assert wedge / bearing_force(0.5e6, h) == pytest.approx(3.1 / 0.518)
         assert edge_capacity(IceParams(thickness=h), water) == pytest.approx(
             (bearing_force(0.5e6, h), spread_width(h, E, RHO_W, G)))
+
+
+def test_edge_stiffness_is_the_beams_for_a_wide_load_and_spreads_a_narrow_one():
+    """Hetenyi: end deflection 2 Q lambda / k, so a width b has rho_w g l_c b / sqrt(2)."""
+    from ramming_sim.core.ice import SPREAD_RATIO, edge_stiffness
+    _, _, deflection = _beam_edge_moment()
+    assert deflection == pytest.approx(2.0, rel=2e-3)
+    for h in (3.25, 4.73):
+        lc = characteristic_length(h, E, RHO_W, G)
+        breaking = breaking_length(h, E, RHO_W, G)
+        lam = 1.0 / (math.sqrt(2.0) * lc)
+        wide = 1e4 * lc
+        assert edge_stiffness(breaking, wide, RHO_W, G) / wide == pytest.approx(
+            RHO_W * G / (2.0 * lam), rel=2e-4)
+        assert edge_stiffness(breaking, 0.0, RHO_W, G) == pytest.approx(
+            RHO_W * G * SPREAD_RATIO * lc ** 2 / math.sqrt(2.0))
+
+
+def test_edge_response_time_by_hand():
+    """tau = sqrt((rho_i h / rho_w + l_c / pi) / g): 4.73 m ice, l_c = 22.73 m."""
+    from ramming_sim.core.ice import edge_response_time
+    lc = characteristic_length(4.73, E, RHO_W, G)
+    assert lc == pytest.approx(22.73, abs=0.01)
+    tau = edge_response_time(breaking_length(4.73, E, RHO_W, G), 4.73, 916.0, RHO_W, G)
+    assert tau == pytest.approx(math.sqrt((916.0 * 4.73 / 1010.0 + 22.73 / math.pi) / 9.8),
+                                rel=1e-3)
+    assert tau == pytest.approx(1.086, abs=0.005)
+
+
+def test_flexure_stage_lowers_the_plate_as_a_first_order_lag():
+    """Under a held load W the edge sinks W / k (1 - (1 - dt / tau)^n), top and seat alike."""
+    import numpy as np
+
+    from ramming_sim.core.ice import edge_response_time, edge_stiffness
+    from ramming_sim.core.model import (
+        OUT_CONTACT_WIDTH,
+        OUT_PLATE_LOAD,
+        PLATE_BOTTOM,
+        PLATE_BREAKING,
+        PLATE_DEFLECTION,
+        PLATE_THICKNESS,
+        PLATE_TOP,
+        build_model,
+        new_data,
+    )
+    from ramming_sim.core.step import _flexure
+    from ramming_sim.params import Scenario
+    scenario = Scenario().with_values({'ice.plate_flexure': 1.0, 'ice.thickness': 4.73})
+    model, _ = build_model(scenario)
+    data = new_data(scenario, model)
+    plate, columns = data.plate, data.columns
+    top, bottom, seat = plate[PLATE_TOP], plate[PLATE_BOTTOM], columns.copy()
+    data.out[OUT_PLATE_LOAD], data.out[OUT_CONTACT_WIDTH] = 20e6, 8.0
+    for _ in range(2000):
+        _flexure(model, data.out, plate, columns)
+    k = edge_stiffness(plate[PLATE_BREAKING], 8.0, RHO_W, G)
+    tau = edge_response_time(plate[PLATE_BREAKING], plate[PLATE_THICKNESS], 916.0, RHO_W, G)
+    sunk = 20e6 / k * (1.0 - (1.0 - model.dt / tau) ** 2000)
+    assert plate[PLATE_DEFLECTION] == pytest.approx(sunk, rel=1e-9)
+    assert top - plate[PLATE_TOP] == pytest.approx(sunk, rel=1e-9)
+    assert bottom - plate[PLATE_BOTTOM] == pytest.approx(sunk, rel=1e-9)
+    assert np.allclose(seat - columns, sunk)
+    rigid = Scenario().with_values({'ice.thickness': 4.73})
+    model, _ = build_model(rigid)
+    data = new_data(rigid, model)
+    data.out[OUT_PLATE_LOAD] = 20e6
+    _flexure(model, data.out, data.plate, data.columns)
+    assert data.plate[PLATE_DEFLECTION] == 0.0

@@ -78,6 +78,42 @@ def edge_capacity(ice, water):
             spread_width(ice.thickness, ice.youngs_modulus, water.density, water.gravity))
 
 
+#: b0 / l_c of :func:`spread_width`: 0.518 * 6 sqrt(2) EDGE_MOMENT
+SPREAD_RATIO = 0.518 * 6.0 * math.sqrt(2.0) * EDGE_MOMENT
+#: l_c / breaking length (Eq. 5)
+CHARACTERISTIC_PER_BREAKING = 4.0 / (math.pi * math.sqrt(2.0))
+
+
+@njit(cache=True, inline='always')
+def edge_stiffness(breaking, width, water_density, gravity):
+    """Vertical stiffness (N/m) of the plate edge under a load spread over ``width`` (m).
+
+    The Hetenyi strip behind Eq. 5 deflects w0 = sqrt(2) Q / (rho_w g l_c)
+    under an end load Q per metre, so a width b of it has the stiffness
+    rho_w g l_c b / sqrt(2). A concentrated load spreads into the plate as
+    the capacity does (:func:`spread_width`), so b is taken as b + b0 with
+    b0 = 1.417 l_c: rho_w g l_c^2 for a point load (derived, docs/model.md,
+    "Plate flexure"). ``breaking`` is the breaking length, which gives l_c.
+    """
+    lc = breaking * CHARACTERISTIC_PER_BREAKING
+    return water_density * gravity * lc * (width + SPREAD_RATIO * lc) / math.sqrt(2.0)
+
+
+@njit(cache=True, inline='always')
+def edge_response_time(breaking, thickness, ice_density, water_density, gravity):
+    """Time (s) in which the plate edge takes up its deflection: sqrt(m / k) per unit area.
+
+    Per unit area the plate's mass is rho_i h and the water moving with it
+    about rho_w l_c / pi (the added mass of a deflection of half-wavelength
+    about pi l_c / 2; an order-of-magnitude estimate); the foundation's
+    stiffness is rho_w g. So tau = sqrt((rho_i h / rho_w + l_c / pi) / g),
+    whatever the loaded width: about 0.9 s for 3.25 m ice, 1.1 s for 4.73 m
+    (derived, docs/model.md, "Plate flexure").
+    """
+    lc = breaking * CHARACTERISTIC_PER_BREAKING
+    return math.sqrt((ice_density * thickness / water_density + lc / math.pi) / gravity)
+
+
 @njit(cache=True, inline='always')
 def bearing_capacity(bearing, spread, width, normal_speed=0.0, rate=0.0):
     """Capacity (N) of the plate edge under a load spread over ``width`` (m).

@@ -58,6 +58,7 @@ class Model(NamedTuple):
     flare_tan: float            # tan, cos, sin of the sides' flare from the vertical
     flare_cos: float
     flare_sin: float
+    plate_flexure: float        # 1: the plate edge deflects under its load, 0: rigid
     # ice material
     ice_density: float
     compressive_strength: float
@@ -92,9 +93,9 @@ class Data(NamedTuple):
     circle_radius: np.ndarray  # (B,) m
     floe_id: np.ndarray     # (B,) int, stable id of the floe in each slot
     next_id: np.ndarray     # (1,) int, id of the next floe born
-    plate: np.ndarray       # (7,) edge x, top z, bottom z, thickness, P (N), breaking length,
-    #                         spread width b0 (m) of the capacity P (1 + b / b0)
-    next_plate: np.ndarray  # (7,) the same for ice not yet reached (after the next crack)
+    plate: np.ndarray       # (8,) edge x, top z, bottom z, thickness, P (N), breaking length,
+    #                         spread width b0 (m) of the capacity P (1 + b / b0), deflection
+    next_plate: np.ndarray  # (8,) the same for ice not yet reached (after the next crack)
     columns: np.ndarray     # (N,) top z of each ice column ahead of the edge (crushed seat)
     events: np.ndarray      # (E, 7) breaks: time, load (N), capacity (N), crack x, floe length,
     #                         floe id, contact width (m)
@@ -106,7 +107,9 @@ class Data(NamedTuple):
 
 PLATE_EDGE, PLATE_TOP, PLATE_BOTTOM, PLATE_THICKNESS, PLATE_BEARING, PLATE_BREAKING = range(6)
 PLATE_SPREAD = 6
-PLATE_FIELDS = 7
+#: how far the edge is deflected down by the plate's load (m, extended model's flexure)
+PLATE_DEFLECTION = 7
+PLATE_FIELDS = 8
 #: most break events held between two calls of the compiled loop
 MAX_EVENTS = 16
 
@@ -129,6 +132,7 @@ def build_model(scenario):
         flare_tan=math.tan(math.radians(ship.flare_angle_deg)),
         flare_cos=math.cos(math.radians(ship.flare_angle_deg)),
         flare_sin=math.sin(math.radians(ship.flare_angle_deg)),
+        plate_flexure=ice.plate_flexure,
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
         friction=ice.friction, restitution=ice.restitution,
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
@@ -170,4 +174,4 @@ def plate_row(ice, water, edge_x):
     capacity, spread = edge_capacity(ice, water)
     return (edge_x, top, top - ice.thickness, ice.thickness, capacity,
             breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity),
-            spread)
+            spread, 0.0)

@@ -1,4 +1,4 @@
-"""The compiled step: forces, contacts, impulses, integration, failure, births.
+"""The compiled step: forces, contacts, impulses, integration, failure or flexure, births.
 
 :func:`run_steps` runs many steps in one call; breaks come back as rows of
 ``Data.events`` (the Python :class:`~ramming_sim.core.simulator.Simulator`
@@ -19,7 +19,7 @@ import numpy as np
 from .births import break_plate, retire_far_floes
 from .contact import crush_plate, detect_floe_contacts
 from .hydro import floe_forces, ship_forces
-from .ice import bearing_capacity
+from .ice import bearing_capacity, edge_response_time, edge_stiffness
 from .impulse import apply_impulses, correct_positions
 from .model import (
     MAX_EVENTS,
@@ -28,7 +28,12 @@ from .model import (
     OUT_NORMAL_SPEED,
     OUT_PLATE_LOAD,
     PLATE_BEARING,
+    PLATE_BOTTOM,
+    PLATE_BREAKING,
+    PLATE_DEFLECTION,
     PLATE_SPREAD,
+    PLATE_THICKNESS,
+    PLATE_TOP,
     SHIP,
 )
 
@@ -115,6 +120,34 @@ def _failure(m, out, plate):
     return load >= out[OUT_CAPACITY]
 
 
+@njit(cache=True, inline='always')
+def _flexure(m, out, plate, columns):
+    """Stage 5, when the plate holds: its edge deflects under the load (extended model).
+
+    The deflection follows load / stiffness
+    (:func:`~ramming_sim.core.ice.edge_stiffness`) as a first-order lag
+    with the edge's response time
+    (:func:`~ramming_sim.core.ice.edge_response_time`): the plate and the
+    water under it have mass, so the edge cannot sink as fast as the load
+    rises. The plate's top, bottom and crushed columns move down with it, so
+    crushing, floe contacts and births see the deflected plate.
+    """
+    if m.plate_flexure <= 0.0:
+        return
+    stiffness = edge_stiffness(plate[PLATE_BREAKING], out[OUT_CONTACT_WIDTH],
+                               m.water_density, m.gravity)
+    lag = edge_response_time(plate[PLATE_BREAKING], plate[PLATE_THICKNESS], m.ice_density,
+                             m.water_density, m.gravity)
+    target = max(out[OUT_PLATE_LOAD], 0.0) / stiffness
+    change = (target - plate[PLATE_DEFLECTION]) * min(m.dt / lag, 1.0)
+    if change == 0.0:
+        return
+    plate[PLATE_DEFLECTION] += change
+    plate[PLATE_TOP] -= change
+    plate[PLATE_BOTTOM] -= change
+    columns -= change
+
+
 @njit(cache=True)
 def run_steps(m, d, thrust, n_steps, mean):
     """Advance up to ``n_steps``; stop early on numerical failure or a full event buffer.
@@ -141,6 +174,8 @@ def run_steps(m, d, thrust, n_steps, mean):
         _integrate(m, d.q, d.v, d.alive, d.inv_mass, d.contacts, d.n_contacts[0], d.time)
         if _failure(m, d.out, d.plate):
             break_plate(m, d)
+        else:
+            _flexure(m, d.out, d.plate, d.columns)
         mean += d.out
         if _unstable(d.q, d.v, d.alive):
             mean /= k + 1
