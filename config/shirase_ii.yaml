@@ -53,3 +53,4 @@
     publish_clock: true
     thrust_limit_ahead: 1.6e+6      # N, whole ship
     thrust_limit_astern: 1.2e+6     # N, whole ship
+    thrust_cmd_timeout: 0.0        # s simulated without thrust_cmd -> zero thrust; 0 = hold

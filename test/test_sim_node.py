@@ -211,6 +211,33 @@ class TestOpenWaterNode:
         log = log_path.read_text()
         assert 'not a finite number' in log and 'parameter change refused: ice.thickness' in log
 
+    def test_thrust_cmd_timeout_drops_a_standing_order_after_that_simulated_time(
+            self, probe, open_water):
+        """0 holds the order; 1.5 s drops it to zero 150 thrust messages (100 Hz) later."""
+        _, log_path = wait_for_node(probe, open_water)
+        probe.subscribe('thrust', Float64)
+        assert probe.set_parameter(NODE, 'thrust_cmd_timeout', 1.5).successful
+        assert not probe.set_parameter(NODE, 'thrust_cmd_timeout', -1.0).successful
+        probe.publish('thrust_cmd', Float64(data=4.0e5))
+
+        def dropped():
+            values = [m.data for m in probe.messages('thrust')]
+            return 4.0e5 in values and 0.0 in values[values.index(4.0e5):]
+        assert probe.spin_until(dropped, 20.0)
+        values = [m.data for m in probe.messages('thrust')]
+        first = values.index(4.0e5)
+        held = values[first:].index(0.0)
+        assert 149 <= held <= 151, held
+        assert 'no thrust_cmd for 1.5 s of simulated time' in log_path.read_text()
+        assert probe.set_parameter(NODE, 'thrust_cmd_timeout', 0.0).successful
+        probe.publish('thrust_cmd', Float64(data=3.0e5))
+        assert thrust_reaches(probe, 3.0e5)
+        probe.clear()
+        probe.spin_for(1.0)     # 5 s of simulated time at real-time factor 5
+        assert [m.data for m in probe.messages('thrust')] == [3.0e5] * len(
+            probe.messages('thrust'))
+        probe.publish('thrust_cmd', Float64(data=0.0))
+
     def test_reset_and_pause_keep_simulated_time_going_forward(self, probe, open_water):
         wait_for_node(probe, open_water)
         probe.subscribe('/clock', TOPICS['/clock'].type)

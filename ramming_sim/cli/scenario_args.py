@@ -1,8 +1,9 @@
 """Command-line flags for every scenario parameter, shared by the batch commands."""
 
+from .. import node_settings
 from ..models import DEFAULT_MODEL, PRESETS
 from ..params import GROUPS, ParameterError, limit_of, names
-from ..scenario_file import load_scenario
+from ..scenario_file import DEFAULT_FILE, load_scenario, read_parameters
 
 
 def flag_of(name):
@@ -49,6 +50,13 @@ def scenario_from_args(args, extra=None):
                          model=getattr(args, 'model', None))
 
 
+def model_of(args):
+    """The model preset a command line runs: ``--model``, else the file's ``model:``, else
+    the default (as :func:`~ramming_sim.scenario_file.load_scenario` picks it)."""
+    if getattr(args, 'model', None):
+        return args.model
+    return read_parameters(args.config or DEFAULT_FILE).get('model', DEFAULT_MODEL)
+
+
 #: keys of the scenario file that configure the ROS node, not the physics
-NODE_SETTINGS = ('publish_rate', 'publish_clock', 'sim.real_time_factor',
-                 'thrust_limit_ahead', 'thrust_limit_astern')
+NODE_SETTINGS = tuple(name for name in node_settings.NODE_SETTINGS if name != 'model')

@@ -2,7 +2,8 @@
 
 The node's parameters are every physics parameter of
 :mod:`ramming_sim.params` (dotted names, doubles) plus the node settings of
-:data:`NODE_SETTINGS`. :func:`validate` checks a full ``{name: value}`` set
+:data:`~ramming_sim.node_settings.NODE_SETTINGS`. :func:`validate` checks a full
+``{name: value}`` set
 and returns the :class:`~ramming_sim.params.Scenario` (raising
 :class:`~ramming_sim.params.ParameterError` with a one-line reason);
 :func:`declare` declares everything on a node created with
@@ -10,43 +11,14 @@ and returns the :class:`~ramming_sim.params.Scenario` (raising
 names and accepting integers where doubles are declared.
 """
 
-from dataclasses import dataclass
 import os
 
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 
-from ..models import DEFAULT_MODEL, PRESETS, preset
-from ..params import Limit, ParameterError, Scenario, limit_of, names
+from ..models import DEFAULT_MODEL, preset
+from ..node_settings import NODE_SETTINGS
+from ..params import ParameterError, Scenario, limit_of, names
 from ..scenario_file import DEFAULT_FILE, NODE_NAME
-
-
-@dataclass(frozen=True)
-class Setting:
-    """A node setting that is not physics: default, and limit (None for a boolean or a choice)."""
-
-    default: object
-    limit: Limit | None
-    description: str = ''
-    choices: tuple = ()
-
-
-NODE_SETTINGS = {
-    'model': Setting(DEFAULT_MODEL, None, 'model preset (docs/model.md): the modelling choices '
-                     'that are not given explicitly; read-only', choices=tuple(PRESETS)),
-    'publish_rate': Setting(100.0, Limit(0.0, 2000.0, 'Hz',
-                                         'rate of odom, pitch, ice_force, thrust and /clock '
-                                         'per simulated second')),
-    'publish_clock': Setting(True, None, 'publish /clock (the node is the clock source)'),
-    'sim.real_time_factor': Setting(1.0, Limit(0.0, 1000.0, '1',
-                                               'simulated seconds per wall second; 0 = as '
-                                               'fast as possible', low_open=False)),
-    'thrust_limit_ahead': Setting(1.6e6, Limit(0.0, 1.0e8, 'N',
-                                               'largest thrust ahead, whole ship; commands '
-                                               'above are clamped', low_open=False)),
-    'thrust_limit_astern': Setting(1.2e6, Limit(0.0, 1.0e8, 'N',
-                                                'largest thrust astern (a positive number), '
-                                                'whole ship', low_open=False)),
-}
 
 #: parameters rclpy declares for every node; left to rclpy
 ROS_OWN = ('use_sim_time', 'start_type_description_service')

@@ -48,6 +48,8 @@ class SimNode(Node):
         Simulator(scenario).advance(1, 0.0)     # load the compiled core before the clock runs
         self.pending = scenario
         self.command = 0.0          # N, last valid command after clamping
+        self.command_ns = 0         # simulated time of the last valid command
+        self.command_timeouts = 0
         self.applied = 0.0          # N, whole ship, the thrust of the last advance
         self.clamped = 0
         self.rejected = 0
@@ -104,11 +106,23 @@ class SimNode(Node):
         return min(max(self.command, -self.values['thrust_limit_astern']),
                    self.values['thrust_limit_ahead'])
 
+    def _expire_command(self):
+        """Drop a standing order to zero after ``thrust_cmd_timeout`` without commands."""
+        timeout = self.values['thrust_cmd_timeout']
+        if timeout > 0.0 and self.command != 0.0 and (
+                self.now_ns - self.command_ns >= round(timeout * 1e9)):
+            self.command_timeouts += 1
+            self.get_logger().warning(
+                f'no thrust_cmd for {timeout:g} s of simulated time (thrust_cmd_timeout): '
+                f'thrust {self.command:g} N set to zero')
+            self.command = 0.0
+
     def _advance_period(self):
         """Advance to the next publish step and publish; False after a numerical fault."""
         target = self.schedule.next_due(self.steps)
         n = target - self.steps
         start = time.perf_counter()
+        self._expire_command()
         self.applied = self._applied_thrust()
         try:
             self.sim.advance(n, self.applied / self.sim.scenario.ship.breadth)
@@ -147,6 +161,7 @@ class SimNode(Node):
             'floes': len(self.sim.floes()),
             'commands_clamped': self.clamped,
             'commands_rejected': self.rejected,
+            'command_timeouts': self.command_timeouts,
             'lag_dropped_s': f'{self.pacer.dropped_ns * 1e-9:.3f}',
             'simulated_time_s': f'{ns * 1e-9:.3f}',
             'paused': self.paused,
@@ -165,6 +180,7 @@ class SimNode(Node):
                            f'{self.command:g} N', throttle_duration_sec=WARN_THROTTLE)
             return
         self.command = value
+        self.command_ns = self.now_ns
         applied = self._applied_thrust()
         if applied != value:
             self.clamped += 1
