@@ -18,6 +18,7 @@ COMMANDS = {
     'export': 'a bag as the ship-monitoring CSV',
     'report': 'Table 3 and the figures from a bag or a monitoring CSV',
     'demo': 'the main job: sim, autopilot and recorder as ROS processes, then the report',
+    'soak': 'hours of ramming in-process under the autopilot: memory, non-finite state, errors',
 }
 
 

@@ -5,6 +5,8 @@ frame; :func:`odom_vx` and :func:`rep103_pitch` are the conversions from a
 nav_msgs/Odometry-like message (REP 103: twist in ``base_link``, pitch about
 +y bow-down positive). :class:`SamplePairer` joins odometry and ice-force
 samples by their stamps, so that each ship sample knows whether ice touched.
+:func:`simulator_sample` is the same sample taken from a core
+:class:`~ramming_sim.core.Simulator` in-process, without the messages.
 """
 
 from collections import deque
@@ -35,6 +37,20 @@ def rep103_pitch(qx, qy, qz, qw):
 def odom_vx(body_vx, body_vz, pitch):
     """x velocity in the odom frame (m/s) of a base_link twist at REP 103 ``pitch`` (rad)."""
     return math.cos(pitch) * body_vx + math.sin(pitch) * body_vz
+
+
+def simulator_sample(sim):
+    """The :class:`ShipSample` the sim node's ``odom`` and ``ice_force`` carry for ``sim`` now.
+
+    Pitch and vx come back from REP 103 and ``base_link`` to the core's
+    bow-up angle and world vx (the conversions above invert the node's), and
+    ice touches when the ice force of the last advance is nonzero, as the
+    autopilot node reads ``ice_force``.
+    """
+    x, _, pitch = sim.ship_pose
+    force = sim.sample.contact + sim.sample.friction
+    return ShipSample(sim.time, x, pitch, sim.ship_velocity[0],
+                      bool(force[0] != 0.0 or force[1] != 0.0))
 
 
 def stamp_ns(sec, nanosec):
