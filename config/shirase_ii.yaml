@@ -21,7 +21,7 @@
       pitch_damping_ratio: 0.1     # fraction of critical
       resistance_coefficient: 1460.0   # N s^2/m^2 per m breadth: 1250 kN at 10.75 kt
       waterline_entrance_angle_deg: 30.0   # deg, half-angle of the bow waterlines at the stem
-      flare_angle_deg: 30.0        # deg from vertical, bow sections (extended model's flanks)
+      flare_angle_deg: 15.0        # deg from vertical, bow sections: calibrated (docs/model.md)
     ice:
       thickness: 4.0               # m
       density: 916.0               # kg/m^3

@@ -102,7 +102,7 @@ class ShipParams(_Validated):
                                "1 = the bow's flared sides crush the ice beside the stem as "
                                'the waterlines widen aft (needs contact_width 1), 0 = the '
                                "paper's stem only", low_open=False)
-    flare_angle_deg: float = _p(30.0, 0.0, 80.0, 'deg',
+    flare_angle_deg: float = _p(15.0, 0.0, 80.0, 'deg',
                                 "flare of the bow's sides from the vertical in a transverse "
                                 'section (flank_crushing)', low_open=False)
 
@@ -131,6 +131,13 @@ class IceParams(_Validated):
         "0 = Kashteljan's P spread over the contact width (the paper's plate); above 0 = "
         'C_f of the wedge-failure law C_f sigma_f h^2 for the straight edge (Su et al. 2010: '
         '3.1)', low_open=False)
+    thickness_sd: float = _p(0.0, 0.0, 10.0, 'm',
+                             'SD of a random along-track variation of the thickness about '
+                             'ice.thickness (0 = uniform ice)', low_open=False)
+    thickness_correlation_length: float = _p(50.0, 0.0, 1.0e4, 'm',
+                                             'correlation length of that variation')
+    thickness_seed: float = _p(0.0, 0.0, 2.0 ** 31, '1',
+                               'seed of that variation (an integer)', low_open=False)
     plate_flexure: float = _p(0.0, 0.0, 1.0, '1',
                               '1 = the plate edge deflects under the load as a beam on an '
                               'elastic foundation (extended model), 0 = a rigid edge (the paper)',

@@ -25,7 +25,7 @@ READINGS = {
     'extended': {},
     'rigid plate': {'ice.plate_flexure': 0.0},
     'no flanks': {'ship.flank_crushing': 0.0},
-    'flare 15 deg': {'ship.flare_angle_deg': 15.0},
+    'flare 30 deg': {'ship.flare_angle_deg': 30.0},
     'Kashteljan capacity': {'ice.edge_capacity_coefficient': 0.0},
     'no rate effect': {'ice.capacity_rate': 0.0},
     'paper': preset('paper'),

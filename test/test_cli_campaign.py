@@ -92,3 +92,12 @@ def test_unknown_yaml_key_is_refused(tmp_path):
     done = _run(['campaign', '--config', str(path), '--rams', '1'])
     assert done.returncode == 2
     assert 'ice.thicknes' in done.stderr and 'Traceback' not in done.stderr
+
+
+def test_a_thickness_profile_that_is_not_one_is_refused(tmp_path):
+    path = tmp_path / 'profile.csv'
+    path.write_text('x [m],ice thickness [m]\n0,3.0\n0,4.0\n')
+    done = _run(['campaign', '--rams', '1', '--thickness-profile', str(path)])
+    assert done.returncode == 2 and 'Traceback' not in done.stderr
+    assert done.stderr.count('\n') == 1
+    assert '--thickness-profile' in done.stderr and 'rise strictly' in done.stderr

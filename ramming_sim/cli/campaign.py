@@ -29,6 +29,9 @@ def add_arguments(parser):
     parser.add_argument('--bag', metavar='DIR', help='write a rosbag2 MCAP bag of the run')
     parser.add_argument('--figures', metavar='DIR', help="write every ram's figures (Figs. 6-8 "
                         'and an animated GIF) into DIR')
+    parser.add_argument('--thickness-profile', metavar='CSV',
+                        help='ice thickness along the track: x [m], ice thickness [m], or a '
+                        "monitoring CSV's EM column; replaces ice.thickness (docs/model.md)")
     add_scenario_arguments(parser)
 
 
@@ -81,13 +84,21 @@ def run(args):
         return 2
     check_ram_thrust(args.thrust, '--thrust')
     scenario = campaign_scenario(args)
+    profile = None
+    if args.thickness_profile:
+        from ..logs.thickness_profile import ProfileFormatError, read_thickness_profile
+        try:
+            profile = read_thickness_profile(args.thickness_profile)
+        except ProfileFormatError as error:
+            print(f'ramming-sim campaign: --thickness-profile {error}', file=sys.stderr)
+            return 2
     recorder = None
     if args.bag:
         from ..logs.offline import CampaignBagRecorder
         recorder = CampaignBagRecorder(args.bag, scenario)
     try:
         campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder,
-                                keep_frames=bool(args.figures))
+                                keep_frames=bool(args.figures), profile=profile)
     except NumericalInstabilityError as error:
         print(f'ramming-sim campaign: {error}', file=sys.stderr)
         return 3

@@ -59,6 +59,7 @@ class Model(NamedTuple):
     flare_cos: float
     flare_sin: float
     plate_flexure: float        # 1: the plate edge deflects under its load, 0: rigid
+    stop_at_break: float        # 1: the compiled loop returns after each break (a profile)
     # ice material
     ice_density: float
     compressive_strength: float
@@ -132,7 +133,7 @@ def build_model(scenario):
         flare_tan=math.tan(math.radians(ship.flare_angle_deg)),
         flare_cos=math.cos(math.radians(ship.flare_angle_deg)),
         flare_sin=math.sin(math.radians(ship.flare_angle_deg)),
-        plate_flexure=ice.plate_flexure,
+        plate_flexure=ice.plate_flexure, stop_at_break=0.0,
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
         friction=ice.friction, restitution=ice.restitution,
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,

@@ -162,9 +162,13 @@ def run_ram(sim, thrust, index, previous_arrival, history, recorder=None, frames
                      events=ledger.close(sim.time, stem))
 
 
-def run_campaign(scenario, thrust, rams, recorder=None, keep_frames=False):
-    """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth)."""
-    sim = Simulator(scenario)
+def run_campaign(scenario, thrust, rams, recorder=None, keep_frames=False, profile=None):
+    """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth).
+
+    ``profile``: the ice's thickness along the track
+    (:class:`~ramming_sim.core.profile.ThicknessProfile`), else the scenario's.
+    """
+    sim = Simulator(scenario, profile)
     campaign = Campaign()
     previous = None
     for index in range(1, rams + 1):

@@ -7,7 +7,7 @@ edge, then carries on; it returns what happened as events instead of calling
 back. Thrust is per metre of breadth (N/m) here, as in the paper.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 import math
 
 import numpy as np
@@ -28,6 +28,7 @@ from .model import (
     OUT_PLATE_VERTICAL,
     OUT_TOUCHING,
     PLATE_BOTTOM,
+    PLATE_BREAKING,
     PLATE_EDGE,
     PLATE_THICKNESS,
     PLATE_TOP,
@@ -36,6 +37,7 @@ from .model import (
     new_data,
     plate_row,
 )
+from .profile import ThicknessVariation, varied_thickness
 from .step import UNSTABLE, run_steps
 
 #: the output columns (x, z, moment) of the contact and the friction load
@@ -93,14 +95,60 @@ class Sample:
 class Simulator:
     """A ship, a plate and its floes, stepped at a fixed dt."""
 
-    def __init__(self, scenario):
+    def __init__(self, scenario, profile=None):
+        """``profile``: a :class:`~ramming_sim.core.profile.ThicknessProfile` of the ice
+        along the track, which replaces ``ice.thickness``; else ``ice.thickness_sd`` > 0
+        varies the thickness at random about it (:mod:`~ramming_sim.core.profile`)."""
         self.scenario = scenario
         self.model, self.hull = build_model(scenario)
+        self.profile = profile
+        self._ice = scenario.ice
+        self._variation = None
+        self._vary(scenario.ice)
         self.data = new_data(scenario, self.model)
+        self._lay_plate()
         self._run_steps = None
         self._mean = np.zeros(N_OUT)
         self.sample = self._make_sample(np.zeros(N_OUT), 0.0)
         self.place_ship_for_ram()
+
+    # --- ice along the track ------------------------------------------------------------
+    def _vary(self, ice):
+        """Take ``ice``'s random variation; the compiled loop stops at breaks if the ice varies."""
+        self._ice = ice
+        if ice.thickness_sd > 0.0 and self.profile is None:
+            self._variation = ThicknessVariation(ice.thickness_sd,
+                                                 ice.thickness_correlation_length,
+                                                 ice.thickness_seed)
+        else:
+            self._variation = None
+        varies = self.profile is not None or self._variation is not None
+        self.model = self.model._replace(stop_at_break=1.0 if varies else 0.0)
+
+    def thickness_at(self, x):
+        """Thickness (m) of a plate whose edge is at ``x``: profile, variation or uniform."""
+        if self.profile is not None:
+            return self.profile.at(x)
+        if self._variation is not None:
+            return varied_thickness(self._ice.thickness, self._variation, x)
+        return self._ice.thickness
+
+    def _ice_at(self, x):
+        return replace(self._ice, thickness=self.thickness_at(x))
+
+    def _lay_plate(self):
+        """A fresh plate of the local ice at its edge, and the ice beyond its first crack."""
+        d = self.data
+        edge = float(d.plate[PLATE_EDGE])
+        d.plate[:] = plate_row(self._ice_at(edge), self.scenario.water, edge)
+        d.columns[:] = d.plate[PLATE_TOP]
+        self._lay_next_plate()
+
+    def _lay_next_plate(self):
+        """``next_plate``: the ice at the next crack, one breaking length ahead of the edge."""
+        d = self.data
+        crack = float(d.plate[PLATE_EDGE] + d.plate[PLATE_BREAKING])
+        d.next_plate[:] = plate_row(self._ice_at(crack), self.scenario.water, 0.0)
 
     # --- state set-up -------------------------------------------------------------------
     def place_ship_for_ram(self, speed=None, gap=None):
@@ -129,12 +177,15 @@ class Simulator:
         """
         next_id = int(self.data.next_id[0])
         self.data = new_data(self.scenario, self.model)
+        self._vary(self.scenario.ice)
+        self._lay_plate()
         self.data.next_id[0] = next_id
         self.place_ship_for_ram()
 
     def set_ice(self, ice):
         """Ice parameters for ice not yet reached: they apply from the next crack on."""
-        self.data.next_plate[:] = plate_row(ice, self.scenario.water, 0.0)
+        self._vary(ice)
+        self._lay_next_plate()
 
     def _hull_x_at_height(self, z):
         """Body-frame x of the foremost lower-boundary point at world height ``z``, level ship."""
@@ -165,6 +216,7 @@ class Simulator:
             left -= steps
             if self.data.n_events[0]:
                 events += self._drain_events()
+                self._lay_next_plate()
             if reason == UNSTABLE:
                 raise NumericalInstabilityError(
                     f'numerical instability at t = {self.time:.4f} s: ship state '

@@ -38,7 +38,7 @@ from .model import (
 )
 
 #: :func:`run_steps` stop reasons
-DONE, EVENTS_FULL, UNSTABLE = 0, 1, 2
+DONE, EVENTS_FULL, UNSTABLE, BROKE = 0, 1, 2, 3
 #: |pitch| beyond this leaves the hull model (lower boundary no longer single-valued)
 MAX_PITCH = 0.3
 #: no body of this model moves faster than this (m/s); a faster one gained energy from
@@ -152,9 +152,11 @@ def _flexure(m, out, plate, columns):
 def run_steps(m, d, thrust, n_steps, mean):
     """Advance up to ``n_steps``; stop early on numerical failure or a full event buffer.
 
-    Each step runs the stages in their fixed order, births included;
-    retirements (:func:`~ramming_sim.core.births.retire_far_floes`) run
-    once per call, not per step. ``mean`` receives the mean of the step
+    Each step runs the stages in their fixed order, births included; with
+    ``stop_at_break`` it returns after a break, so that the caller can set
+    the ice beyond the next crack (a thickness profile). Retirements
+    (:func:`~ramming_sim.core.births.retire_far_floes`) run once per call,
+    not per step. ``mean`` receives the mean of the step
     outputs over the steps taken (impulses count as peak forces over
     ``impulse_duration``).
     Returns (steps taken, reason).
@@ -172,7 +174,8 @@ def run_steps(m, d, thrust, n_steps, mean):
         _impulses(m, d.q, d.v, d.alive, d.inv_mass, d.inv_inertia, forces, d.contacts,
                   d.n_contacts[0], d.out)
         _integrate(m, d.q, d.v, d.alive, d.inv_mass, d.contacts, d.n_contacts[0], d.time)
-        if _failure(m, d.out, d.plate):
+        broke = _failure(m, d.out, d.plate)
+        if broke:
             break_plate(m, d)
         else:
             _flexure(m, d.out, d.plate, d.columns)
@@ -180,10 +183,10 @@ def run_steps(m, d, thrust, n_steps, mean):
         if _unstable(d.q, d.v, d.alive):
             mean /= k + 1
             return k + 1, UNSTABLE
-        if d.n_events[0] == MAX_EVENTS:
+        if d.n_events[0] == MAX_EVENTS or (broke and m.stop_at_break > 0.0):
             mean /= k + 1
             retire_far_floes(m, d)
-            return k + 1, EVENTS_FULL
+            return k + 1, BROKE if broke and m.stop_at_break > 0.0 else EVENTS_FULL
     mean /= max(n_steps, 1)
     retire_far_floes(m, d)
     return n_steps, DONE

@@ -1,0 +1,64 @@
+"""A thickness profile of the ice along the track, from a CSV file.
+
+Two layouts: a profile (header ``x [m],ice thickness [m]``, x from the
+initial ice edge), or the ship-monitoring CSV (:mod:`.monitoring`), whose
+electromagnetic-sensor column becomes the profile: each reading above 0 m
+(0 is open water) at the sensor's furthest position so far (a ship that
+backs off re-reads ice it has seen; the positions are the centre of
+gravity's, the sensor's offset is a constant shift), with x measured from
+the first reading. The result is a
+:class:`~ramming_sim.core.profile.ThicknessProfile` for the simulator.
+"""
+
+import csv
+
+import numpy as np
+
+from ..core.profile import ThicknessProfile
+from .monitoring import COLUMNS, MonitoringFormatError, read_csv
+
+PROFILE_COLUMNS = ('x [m]', 'ice thickness [m]')
+
+
+class ProfileFormatError(ValueError):
+    """A CSV that gives no thickness profile; the message is one line."""
+
+
+def read_thickness_profile(path):
+    """The :class:`ThicknessProfile` of a profile CSV or of a monitoring CSV's EM column."""
+    try:
+        with open(path, newline='', encoding='utf-8') as stream:
+            table = [row for row in csv.reader(stream) if row]
+    except (OSError, UnicodeDecodeError) as error:
+        raise ProfileFormatError(f'{path}: cannot read: {error}') from None
+    header = tuple(c.strip() for c in table[0]) if table else ()
+    if header[:len(COLUMNS)] == COLUMNS:
+        x, h = _monitoring_profile(path)
+    elif header[:2] == PROFILE_COLUMNS:
+        try:
+            x, h = np.array([[float(r[0]), float(r[1])] for r in table[1:]]).reshape(-1, 2).T
+        except (ValueError, IndexError):
+            raise ProfileFormatError(f'{path}: every row needs two numbers, '
+                                     f'{", ".join(PROFILE_COLUMNS)}') from None
+    else:
+        raise ProfileFormatError(f'{path}: header is neither {",".join(PROFILE_COLUMNS)} nor '
+                                 'the monitoring layout')
+    try:
+        return ThicknessProfile(x, h)
+    except ValueError as error:
+        raise ProfileFormatError(f'{path}: {error}') from None
+
+
+def _monitoring_profile(path):
+    try:
+        log = read_csv(path)
+    except MonitoringFormatError as error:
+        raise ProfileFormatError(str(error)) from None
+    ice = log.thickness.values > 0.0
+    t_ns, h = log.thickness.t_ns[ice], log.thickness.values[ice]
+    if len(t_ns) == 0:
+        raise ProfileFormatError(f'{path}: no ice thickness reading above 0 m')
+    x = np.interp(t_ns, log.t_ns, log.x)
+    furthest = np.maximum.accumulate(x)
+    new = np.concatenate([[True], x[1:] > furthest[:-1]])
+    return x[new] - x[0], h[new]
