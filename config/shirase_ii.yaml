@@ -31,6 +31,9 @@
       friction: 0.1                # (Table 2)
       restitution: 0.7             # (Table 2)
       drag_coefficient: 0.5        # Eq. 7
+      thickness_sd: 0.0            # m, random along-track variation (0 = uniform ice)
+      thickness_correlation_length: 50.0   # m, of that variation
+      thickness_seed: 0.0          # its seed
     water:
       density: 1010.0              # kg/m^3
       gravity: 9.8                 # m/s^2
