@@ -1,4 +1,4 @@
-"""Shared pytest setup: a usable ament prefix and DDS isolated on a per-run domain."""
+"""Shared pytest setup: a usable ament prefix, DDS isolated on a per-run domain, a Dask cluster."""
 
 import os
 
@@ -18,3 +18,12 @@ def ros_env():
     env = dict(os.environ)
     env['PYTHONUNBUFFERED'] = '1'
     return env
+
+
+@pytest.fixture(scope='module')
+def dask_scheduler():
+    """Address of a two-worker Dask LocalCluster on the loopback interface."""
+    distributed = pytest.importorskip('distributed')
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, host='127.0.0.1',
+                                  dashboard_address=None, processes=True) as cluster:
+        yield cluster.scheduler_address

@@ -82,15 +82,6 @@ def test_sweep_pairs_cases_and_writes_json_and_csv(tmp_path):
     assert in_process == document
 
 
-@pytest.fixture(scope='module')
-def dask_scheduler():
-    """Address of a two-worker Dask LocalCluster on the loopback interface."""
-    distributed = pytest.importorskip('distributed')
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, host='127.0.0.1',
-                                  dashboard_address=None, processes=True) as cluster:
-        yield cluster.scheduler_address
-
-
 @pytest.mark.parametrize('cases', [GRID, MONTE_CARLO], ids=['grid', 'monte-carlo'])
 def test_dask_cluster_gives_the_local_table(tmp_path, dask_scheduler, cases):
     code, on_cluster, cluster_rows = sweep(tmp_path, 'dask', *cases,

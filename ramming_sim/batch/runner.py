@@ -1,8 +1,9 @@
 """Run cases: in this process, on a local process pool, or on a Dask cluster.
 
-Every path calls the same top-level :func:`run_case` on each case (so it
-pickles to a worker) and returns the results sorted by case index: the
-table does not depend on where or in which order the cases ran.
+Every path calls the same top-level worker on each case (so it pickles to a
+worker process): :func:`run_case`, a campaign, for a sweep, or the worker
+given (one ram of ``ramming-sim validate``). The results come back sorted by
+case index: the table does not depend on where or in which order the cases ran.
 
 The local pool starts its workers from a ``forkserver``: a clean
 single-threaded process, so nothing of the parent's threads or locks is
@@ -40,16 +41,16 @@ def run_case(case):
     return row
 
 
-def _in_process(cases):
+def _in_process(cases, worker):
     for case in cases:
-        yield run_case(case)
+        yield worker(case)
 
 
-def _local_pool(cases, jobs):
+def _local_pool(cases, jobs, worker):
     context = multiprocessing.get_context('forkserver')
     context.set_forkserver_preload([f'{__package__}.warm'])
     with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
-        futures = [pool.submit(run_case, case) for case in cases]
+        futures = [pool.submit(worker, case) for case in cases]
         try:
             for future in as_completed(futures):
                 yield future.result()
@@ -58,7 +59,7 @@ def _local_pool(cases, jobs):
                 future.cancel()
 
 
-def _dask(cases, address):
+def _dask(cases, address, worker):
     from distributed import Client
     from distributed import as_completed as dask_completed
 
@@ -67,24 +68,27 @@ def _dask(cases, address):
     except (OSError, ValueError) as error:
         raise BatchInputError(f'--scheduler {address}: cannot connect ({error})') from None
     with client:
-        futures = client.map(run_case, cases, pure=False)
+        futures = client.map(worker, cases, pure=False)
         for future in dask_completed(futures):
             yield future.result()
 
 
-def run_cases(cases, jobs=1, scheduler=None, progress=True):
+def run_cases(cases, jobs=1, scheduler=None, progress=True, worker=run_case):
     """Results of ``cases`` sorted by index; ``scheduler`` is a Dask address or None.
+
+    ``worker`` turns one case into its row (a dict with the case's index
+    under ``'case'``); it must be a top-level function, to pickle to a worker.
 
     Without a scheduler, ``jobs`` > 1 runs the cases on that many local
     processes and ``jobs`` == 1 runs them here. ``progress`` draws a
     :class:`ProgressBar` on stderr.
     """
     if scheduler is not None:
-        results = _dask(cases, scheduler)
+        results = _dask(cases, scheduler, worker)
     elif jobs > 1 and len(cases) > 1:
-        results = _local_pool(cases, min(jobs, len(cases)))
+        results = _local_pool(cases, min(jobs, len(cases)), worker)
     else:
-        results = _in_process(cases)
+        results = _in_process(cases, worker)
     bar = ProgressBar(len(cases)) if progress else None
     rows = []
     for row in results:

@@ -15,6 +15,7 @@ import sys
 COMMANDS = {
     'campaign': 'consecutive rams under constant thrust, as the paper computes them',
     'sweep': 'campaigns over ranges of thickness and thrust, in parallel',
+    'validate': "the model against the ship's measured Table 3, band by band, in parallel",
     'export': 'a bag as the ship-monitoring CSV',
     'report': 'Table 3 and the figures from a bag or a monitoring CSV',
     'demo': 'the main job: sim, autopilot and recorder as ROS processes, then the report',

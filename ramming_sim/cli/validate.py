@@ -1,0 +1,174 @@
+"""``ramming-sim validate``: the model against the ship's measurements, by Table 3's protocol.
+
+For each thickness band of the paper's Table 3 (default: the five from 3.0 to
+5.7 m that issue 11's targets cover) it runs ``--samples`` single rams drawn
+from the band's measured thickness, maximum speed and maximum thrust and from
+literature spreads of the ice properties (:mod:`ramming_sim.batch.validation`),
+on the sweep's path (``--jobs`` local processes or a Dask ``--scheduler``),
+and prints measured and simulated mean and SD of penetration and max pitch
+side by side with the targets: mean penetration within +-30 % of the
+measured, mean max pitch within +-0.5 deg, penetration falling and pitch
+rising with thickness. The scenario (``--model``, ``--config``, ``--set``,
+flags) is the campaign's, open-water resistance 0 unless ``--resistance``;
+the protocol sets the thickness, initial speed and thrust of each ram, and
+the ice properties scatter about the scenario's values.
+"""
+
+import csv
+import json
+import os
+import sys
+
+from ..batch.cases import BatchInputError, parse_values
+from ..batch.runner import run_cases
+from ..batch.validation import (
+    PROPERTY_SPREADS,
+    band_result,
+    draw_protocol,
+    measured_bands,
+    run_band_ram,
+    trends,
+)
+from .campaign import campaign_scenario
+from .scenario_args import add_scenario_arguments, model_of
+
+PROG = 'ramming-sim validate'
+#: the CSV of ``--out``: one row per simulated ram
+CSV_FIELDS = (['case', 'band_low_m', 'band_high_m', 'em_thickness_m', 'ice_thickness_m',
+               'initial_speed_m_s', 'thrust_kN_per_m'] + [s.name for s in PROPERTY_SPREADS]
+              + ['penetration_m', 'max_pitch_deg', 'outcome'])
+#: file names in ``--out DIR``
+JSON_FILE, CSV_FILE = 'validate.json', 'validate_rams.csv'
+
+
+def add_arguments(parser):
+    parser.add_argument('--samples', type=int, default=40,
+                        help='rams per band, at least 1 (default 40)')
+    parser.add_argument('--seed', type=int, default=0,
+                        help='seed of the draws, 0 or more (default 0)')
+    parser.add_argument('--bands', metavar='LOWS',
+                        help='bands by their lower bound [m], e.g. 3.0,4.5 (default: the five '
+                             'from 3.0 to 5.7 m; 1.8 adds the 1.8-3.0 band)')
+    parser.add_argument('--resistance', action='store_true',
+                        help='keep the open-water resistance of the scenario file')
+    parser.add_argument('--jobs', type=int, help='local worker processes (default 1)')
+    parser.add_argument('--scheduler', metavar='ADDRESS',
+                        help='run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786')
+    parser.add_argument('--out', metavar='DIR',
+                        help=f'write {JSON_FILE}, {CSV_FILE} and the PNG figures into DIR')
+    parser.add_argument('--json', action='store_true', help='print the JSON document')
+    parser.add_argument('--no-progress', action='store_true', help='no progress bar on stderr')
+    # the protocol sets each ram's thickness and initial speed over the campaign's scenario
+    parser.set_defaults(thickness=None, initial_speed=None)
+    add_scenario_arguments(parser)
+
+
+def _check_out(path):
+    """Create ``--out DIR`` now, so an unwritable one is refused before any ram runs."""
+    try:
+        os.makedirs(path, exist_ok=True)
+        probe = os.path.join(path, f'.{JSON_FILE}.probe')
+        with open(probe, 'w', encoding='utf-8'):
+            pass
+        os.remove(probe)
+    except OSError as error:
+        raise BatchInputError(f'--out {path}: cannot write there ({error.strerror}); '
+                              'give a writable directory') from None
+
+
+def _check(args):
+    if args.samples < 1:
+        raise BatchInputError(f'--samples {args.samples}: must be at least 1 (rams per band)')
+    if args.seed < 0:
+        raise BatchInputError(f'--seed {args.seed}: must be 0 or more')
+    if args.jobs is not None and args.jobs < 1:
+        raise BatchInputError(f'--jobs {args.jobs}: must be at least 1')
+    if args.jobs is not None and args.scheduler is not None:
+        raise BatchInputError('--jobs: the Dask cluster of --scheduler decides the workers')
+
+
+def validate(args):
+    """The JSON document of a command line, the per-ram rows and the measured bands."""
+    _check(args)
+    bands = measured_bands(None if args.bands is None else parse_values('--bands', args.bands))
+    base = campaign_scenario(args)
+    if args.out is not None:
+        _check_out(args.out)
+    rams = draw_protocol(bands, base, args.samples, args.seed)
+    rows = run_cases(rams, jobs=args.jobs or 1, scheduler=args.scheduler,
+                     progress=not args.no_progress, worker=run_band_ram)
+    results = [band_result(band, [r for r in rows if r['band_low_m'] == band.low])
+               for band in bands]
+    document = {'model': model_of(args), 'samples': args.samples, 'seed': args.seed,
+                'bands': results, 'trends': trends(results)}
+    return document, rows, bands
+
+
+def _cell(mean, sd, digits):
+    return '-' if mean is None else f'{mean:.{digits}f} ({sd:.{digits}f})'
+
+
+def _verdict(targets, key):
+    return '' if targets is None else ('yes' if targets[key] else 'no')
+
+
+def print_table(document, rows, stream=None):
+    """Per band: rams, measured and simulated mean (SD) of both quantities, the targets."""
+    stream = sys.stdout if stream is None else stream
+    print(f"model {document['model']}, {document['samples']} rams per band, "
+          f"seed {document['seed']}; mean (SD); timeout: rams that reached the time limit",
+          file=stream)
+    print(f"{'':>22} | {'penetration [m]':^38} | {'max pitch [deg]':^38}", file=stream)
+    print(f"{'band [m]':>9} {'rams':>4} {'timeout':>4} | {'measured':>15} {'simulated':>15} "
+          f"{'+-30 %':>6} | {'measured':>15} {'simulated':>15} {'+-0.5':>6}", file=stream)
+    for band in document['bands']:
+        m, s, t = band['measured'], band['simulated'], band['targets']
+        timed_out = sum(r['outcome'] == 'timed_out' for r in rows
+                        if r['band_low_m'] == band['band_low_m'])
+        print(f"{band['band_low_m']:>4.1f}-{band['band_high_m']:<4.1f} {s['rams']:>4} "
+              f"{timed_out:>7} | "
+              f"{_cell(m['penetration_mean_m'], m['penetration_sd_m'], 2):>15} "
+              f"{_cell(s['penetration_mean_m'], s['penetration_sd_m'], 2):>15} "
+              f"{_verdict(t, 'penetration_within_30_percent'):>6} | "
+              f"{_cell(m['max_pitch_mean_deg'], m['max_pitch_sd_deg'], 2):>15} "
+              f"{_cell(s['max_pitch_mean_deg'], s['max_pitch_sd_deg'], 2):>15} "
+              f"{_verdict(t, 'max_pitch_within_0_5_deg'):>6}", file=stream)
+    for key, value in document['trends'].items():
+        text = 'fewer than two target bands' if value is None else ('yes' if value else 'no')
+        print(f"{key.replace('_', ' ')}: {text}", file=stream)
+
+
+def write_out(out_dir, document, rows, bands):
+    """JSON, CSV and the figures into ``out_dir``; returns the paths."""
+    from ..batch.validation_figures import write_all
+    json_path, csv_path = os.path.join(out_dir, JSON_FILE), os.path.join(out_dir, CSV_FILE)
+    with open(json_path, 'w', encoding='utf-8') as stream:
+        json.dump(document, stream, indent=1)
+        stream.write('\n')
+    with open(csv_path, 'w', newline='', encoding='utf-8') as stream:
+        writer = csv.writer(stream)
+        writer.writerow(CSV_FIELDS)
+        writer.writerows(['' if row[name] is None else row[name] for name in CSV_FIELDS]
+                         for row in rows)
+    return [json_path, csv_path] + write_all(document, rows, bands, out_dir)
+
+
+def run(args):
+    try:
+        document, rows, bands = validate(args)
+    except BatchInputError as error:
+        print(f'{PROG}: {error}', file=sys.stderr)
+        return 2
+    if args.out:
+        for path in write_out(args.out, document, rows, bands):
+            print(f'{PROG}: wrote {path}', file=sys.stderr)
+    if args.json:
+        print(json.dumps(document))
+    else:
+        print_table(document, rows)
+    unstable = sum(row['outcome'] == 'unstable' for row in rows)
+    if unstable:
+        print(f'{PROG}: {unstable} of {len(rows)} rams were numerically unstable',
+              file=sys.stderr)
+        return 3
+    return 0

@@ -1,0 +1,269 @@
+"""``ramming-sim validate``: the JSON contract, the draws, the rams it reports, files and refusals.
+
+The rams are kept short (2 per band, at most 4 s of simulated time, two
+bands), so the whole file runs in well under a minute on two cores.
+"""
+
+import contextlib
+import csv
+import io
+import json
+import math
+import statistics
+
+import numpy as np
+import pytest
+
+from ramming_sim.batch.validation import (
+    PROPERTY_SPREADS,
+    band_result,
+    draw_protocol,
+    draw_rams,
+    measured_bands,
+    scenario_for_em_thickness,
+    trends,
+)
+from ramming_sim.batch.validation_figures import figure
+from ramming_sim.cli.main import build_parser, main
+from ramming_sim.cli.scenario_args import NODE_SETTINGS
+from ramming_sim.cli.validate import CSV_FIELDS, CSV_FILE, JSON_FILE
+from ramming_sim.core.ram import bow_x, run_ram
+from ramming_sim.core.simulator import Simulator
+from ramming_sim.logs.monitoring import KNOT
+from ramming_sim.logs.report import Band, read_measured
+from ramming_sim.models import PRESETS
+from ramming_sim.params import Scenario
+from ramming_sim.scenario_file import load_scenario
+
+SHORT = ['--samples', '2', '--bands', '3.0,4.5', '--set', 'sim.ram_time_limit=4',
+         '--model', 'paper', '--no-progress']
+FOUR = {'penetration_mean_m', 'penetration_sd_m', 'max_pitch_mean_deg', 'max_pitch_sd_deg'}
+
+
+def validate(*args):
+    """Exit code, stdout and stderr of ``ramming-sim validate ARGS`` run in this process."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(['validate', *args])
+    return code, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope='module')
+def run(tmp_path_factory):
+    """One short run with ``--json --out``: its JSON document, CSV rows and output dir."""
+    out = tmp_path_factory.mktemp('validate')
+    code, stdout, stderr = validate(*SHORT, '--seed', '3', '--json', '--out', str(out))
+    assert code == 0, stderr
+    with open(out / CSV_FILE, newline='', encoding='utf-8') as stream:
+        rows = list(csv.DictReader(stream))
+    return {'stdout': stdout, 'document': json.loads(stdout), 'rows': rows, 'out': out}
+
+
+def test_json_has_exactly_the_documented_fields(run):
+    document = run['document']
+    assert set(document) == {'model', 'samples', 'seed', 'bands', 'trends'}
+    assert (document['model'], document['samples'], document['seed']) == ('paper', 2, 3)
+    assert set(document['trends']) == {'penetration_falls_with_thickness',
+                                       'max_pitch_rises_with_thickness'}
+    table = {b.low: b for b in read_measured()}
+    assert [b['band_low_m'] for b in document['bands']] == [3.0, 4.5]
+    for band in document['bands']:
+        assert set(band) == {'band_low_m', 'band_high_m', 'measured', 'simulated', 'targets'}
+        assert set(band['measured']) == FOUR
+        assert set(band['simulated']) == FOUR | {'rams'}
+        assert set(band['targets']) == {'penetration_within_30_percent',
+                                        'max_pitch_within_0_5_deg'}
+        measured = table[band['band_low_m']]
+        assert band['band_high_m'] == measured.high
+        assert band['measured'] == {
+            'penetration_mean_m': measured.mean['penetration'],
+            'penetration_sd_m': measured.sd['penetration'],
+            'max_pitch_mean_deg': measured.mean['max_pitch_deg'],
+            'max_pitch_sd_deg': measured.sd['max_pitch_deg']}
+        simulated, targets = band['simulated'], band['targets']
+        assert simulated['rams'] == 2
+        assert targets['penetration_within_30_percent'] == (
+            abs(simulated['penetration_mean_m'] - measured.mean['penetration'])
+            <= 0.3 * measured.mean['penetration'])
+        assert targets['max_pitch_within_0_5_deg'] == (
+            abs(simulated['max_pitch_mean_deg'] - measured.mean['max_pitch_deg']) <= 0.5)
+
+
+def test_same_seed_gives_the_same_json_and_another_seed_other_draws(run):
+    code, stdout, _ = validate(*SHORT, '--seed', '3', '--json')
+    assert code == 0 and stdout == run['stdout']
+    base = Scenario()
+    bands = measured_bands([3.0, 4.5])
+    first, again, other = (draw_protocol(bands, base, 5, seed) for seed in (3, 3, 4))
+    assert [r.em_thickness for r in first] == [r.em_thickness for r in again]
+    assert [r.properties for r in first] == [r.properties for r in again]
+    assert all(a.em_thickness != b.em_thickness and a.thrust_kn != b.thrust_kn
+               for a, b in zip(first, other))
+    # a band's draws do not depend on which other bands run
+    alone = draw_protocol(measured_bands([4.5]), base, 5, 3)
+    assert [r.em_thickness for r in alone] == [r.em_thickness for r in first[5:]]
+
+
+def test_local_pool_and_dask_give_the_in_process_json(run, dask_scheduler):
+    for where in (['--jobs', '2'], ['--scheduler', dask_scheduler]):
+        code, stdout, stderr = validate(*SHORT, '--seed', '3', '--json', *where)
+        assert code == 0, stderr
+        assert json.loads(stdout) == run['document']
+
+
+def test_draws_follow_the_band_and_the_property_spreads():
+    band = measured_bands([4.0])[0]
+    base = Scenario()
+    rams = draw_rams(band, base, 20000, np.random.default_rng(1))
+    thickness = np.array([r.em_thickness for r in rams])
+    speed_kt = np.array([r.scenario.sim.initial_speed for r in rams]) / KNOT
+    thrust_kn = np.array([r.thrust_kn for r in rams]) * base.ship.breadth
+    for values, name in ((thickness, 'thickness'), (speed_kt, 'max_speed_kt'),
+                         (thrust_kn, 'max_thrust_kn')):
+        assert values.mean() == pytest.approx(band.mean[name], abs=3 * band.sd[name] / 100)
+        assert values.std(ddof=1) == pytest.approx(band.sd[name], rel=0.03)
+    # the EM reading is the ice thickness (no snow split yet)
+    assert all(r.scenario.ice.thickness == r.em_thickness for r in rams)
+    centres = base.flat()
+    for spread in PROPERTY_SPREADS:
+        values = np.array([r.properties[spread.name] for r in rams])
+        centre = centres[spread.name]
+        assert values.mean() == pytest.approx(centre, rel=0.01)
+        if spread.kind == 'lognormal':
+            assert values.min() > 0
+            assert values.std(ddof=1) == pytest.approx(spread.size * centre, rel=0.03)
+        else:
+            assert values.min() >= centre - spread.size and values.max() <= centre + spread.size
+        assert all(getattr(r.scenario.ice, spread.name.split('.')[1]) == v
+                   for r, v in zip(rams[:50], values))
+
+
+def test_draws_are_clipped_to_the_allowed_ranges():
+    wide = Band(3.0, 3.5, 1, {'thickness': 3.0, 'max_speed_kt': 10.0, 'max_thrust_kn': 1200.0},
+                {'thickness': 50.0, 'max_speed_kt': 200.0, 'max_thrust_kn': 1e5})
+    rams = draw_rams(wide, Scenario(), 400, np.random.default_rng(2))
+    thickness = [r.em_thickness for r in rams]
+    speed = [r.scenario.sim.initial_speed for r in rams]
+    thrust = [r.thrust_kn for r in rams]
+    assert 0 < min(thickness) and max(thickness) == 30.0
+    assert min(speed) == -20.0 and max(speed) == 20.0
+    assert min(thrust) == 0.0 and max(thrust) == 200.0
+
+
+def test_em_thickness_hook_puts_the_whole_reading_into_the_ice():
+    scenario = scenario_for_em_thickness(3.7, Scenario())
+    assert scenario.ice.thickness == 3.7
+    assert scenario.ice.flexural_strength == Scenario().ice.flexural_strength
+
+
+def test_reported_ram_is_the_cores_ram_of_the_drawn_scenario(run):
+    row = run['rows'][0]
+    drawn = {s.name: float(row[s.name]) for s in PROPERTY_SPREADS}
+    scenario = load_scenario(model='paper', overrides={
+        **drawn, 'ice.thickness': float(row['ice_thickness_m']),
+        'sim.initial_speed': float(row['initial_speed_m_s']),
+        'ship.resistance_coefficient': 0.0, 'sim.ram_time_limit': 4.0},
+        allowed_extra=NODE_SETTINGS)
+    sim = Simulator(scenario)
+    history = []
+    result = run_ram(sim, float(row['thrust_kN_per_m']) * 1e3, 1, sim.plate_edge, history)
+    assert float(row['penetration_m']) == pytest.approx(result.penetration, rel=1e-12)
+    assert float(row['max_pitch_deg']) == pytest.approx(result.max_pitch_deg, rel=1e-12)
+    assert row['outcome'] == ('timed_out' if result.timed_out else 'stopped')
+    # penetration of a first ram: the furthest stem x from the initial ice edge (x = 0)
+    furthest = max(bow_x((x, z, pitch), sim.hull.stem_waterline)
+                   for _, x, z, pitch, *_ in history)
+    assert result.penetration == pytest.approx(furthest, abs=1e-9)
+    assert result.max_pitch_deg == pytest.approx(
+        math.degrees(max(sample[3] for sample in history)), abs=1e-9)
+
+
+def test_out_files_read_back(run):
+    out, document, rows = run['out'], run['document'], run['rows']
+    with open(out / JSON_FILE, encoding='utf-8') as stream:
+        assert json.load(stream) == document
+    assert list(rows[0]) == CSV_FIELDS
+    assert len(rows) == 4 and [int(r['case']) for r in rows] == [0, 1, 2, 3]
+    for band in document['bands']:
+        members = [r for r in rows if float(r['band_low_m']) == band['band_low_m']]
+        penetration = [float(r['penetration_m']) for r in members]
+        pitch = [float(r['max_pitch_deg']) for r in members]
+        assert band['simulated']['penetration_mean_m'] == pytest.approx(
+            statistics.mean(penetration))
+        assert band['simulated']['penetration_sd_m'] == pytest.approx(
+            statistics.stdev(penetration))
+        assert band['simulated']['max_pitch_mean_deg'] == pytest.approx(statistics.mean(pitch))
+        assert all(r['outcome'] in ('stopped', 'timed_out') for r in members)
+    for name in ('penetration.png', 'max_pitch.png'):
+        assert (out / name).read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+
+
+def test_figure_shows_every_ram_and_each_band_mean(run):
+    rows = [{key: (value if key == 'outcome' else float(value)) for key, value in r.items()}
+            for r in run['rows']]
+    ax = figure('penetration', run['document'], rows, measured_bands([3.0, 4.5])).axes[0]
+    points = np.concatenate([c.get_offsets() for c in ax.collections
+                             if c.get_offsets().shape[1:] == (2,) and len(c.get_offsets())
+                             and c.get_label().startswith('simulated ram')])
+    assert sorted(points[:, 1]) == pytest.approx(sorted(r['penetration_m'] for r in rows))
+    means = {c.get_label().split(' ')[0]: c.lines[0] for c in ax.containers}
+    assert list(means['measured'].get_ydata()) == [41.90, 10.04]
+    assert list(means['simulated'].get_ydata()) == [
+        b['simulated']['penetration_mean_m'] for b in run['document']['bands']]
+    assert ax.get_xlabel().endswith('[m]') and ax.get_ylabel().endswith('[m]')
+
+
+def test_targets_and_trends():
+    band = measured_bands([4.5])[0]     # measured 10.04 m, 2.60 deg
+
+    def rows(pen, pitch):
+        return [{'penetration_m': pen, 'max_pitch_deg': pitch, 'outcome': 'stopped'}] * 2
+
+    inside = band_result(band, rows(10.04 * 1.29, 2.60 - 0.49))['targets']
+    outside = band_result(band, rows(10.04 * 1.31, 2.60 + 0.51))['targets']
+    assert inside == {'penetration_within_30_percent': True, 'max_pitch_within_0_5_deg': True}
+    assert outside == {'penetration_within_30_percent': False,
+                       'max_pitch_within_0_5_deg': False}
+    none = band_result(band, [{'penetration_m': None, 'max_pitch_deg': None,
+                               'outcome': 'unstable'}])
+    assert none['simulated']['rams'] == 0 and not any(none['targets'].values())
+    assert band_result(read_measured()[0], rows(80, 1))['targets'] is None  # 1.8-3.0
+    falling = [band_result(b, rows(pen, pitch)) for b, pen, pitch in
+               zip(measured_bands(), (40, 20, 15, 11, 9), (1.5, 2, 2.3, 2.6, 2.7))]
+    assert trends(falling) == {'penetration_falls_with_thickness': True,
+                               'max_pitch_rises_with_thickness': True}
+    falling[2]['simulated']['max_pitch_mean_deg'] = 1.0
+    assert trends(falling)['max_pitch_rises_with_thickness'] is False
+
+
+def test_model_choices_come_from_the_presets():
+    parser = build_parser('validate')
+    sub = parser._subparsers._group_actions[0].choices['validate']
+    model = next(a for a in sub._actions if a.dest == 'model')
+    assert sorted(model.choices) == sorted(PRESETS)
+
+
+@pytest.mark.parametrize('args, message', [
+    (['--samples', '0'], '--samples 0: must be at least 1'),
+    (['--samples', '-2'], '--samples -2: must be at least 1'),
+    (['--seed', '-1'], '--seed -1: must be 0 or more'),
+    (['--jobs', '0'], '--jobs 0: must be at least 1'),
+    (['--bands', '3.2'], '--bands 3.2: no band of Table 3 starts there (allowed: 1.8, 3, '),
+    (['--bands', 'x'], "--bands: expected a number, got 'x'"),
+    (['--set', 'ice.friction=5'], 'ice.friction = 5.0 is outside the allowed range [0, 1]'),
+])
+def test_bad_input_is_one_line_and_exit_2(args, message):
+    code, stdout, stderr = validate(*args)
+    assert code == 2 and stdout == ''
+    assert stderr.startswith(f'ramming-sim validate: {message}')
+    assert stderr.count('\n') == 1 and 'Traceback' not in stderr
+
+
+def test_unwritable_out_is_refused_before_any_ram(tmp_path):
+    blocker = tmp_path / 'file'
+    blocker.write_text('not a directory')
+    code, stdout, stderr = validate('--out', str(blocker / 'figures'))
+    assert code == 2 and stdout == ''
+    assert stderr.startswith(f'ramming-sim validate: --out {blocker / "figures"}: cannot '
+                             'write there')
+    assert stderr.count('\n') == 1
