@@ -29,7 +29,10 @@ from ramming_sim.ros.topics import topic_table
 
 pytestmark = pytest.mark.slow
 
-SCENARIO = Scenario().with_values({'ice.thickness': 4.0, 'ship.resistance_coefficient': 0.0})
+#: rams limited to 30 s: the paper model's rams run away to the time limit, and the bag's
+#: contract does not need the 120 s of each
+SCENARIO = Scenario().with_values({'ice.thickness': 4.0, 'ship.resistance_coefficient': 0.0,
+                                   'sim.ram_time_limit': 30.0})
 THRUST = 40.0e3     # N per m of breadth
 RATES = {absolute(t.name): t.rate for t in topic_table() if not t.live_only}
 

@@ -10,7 +10,9 @@ import pytest
 from ramming_sim.core.ledger import EVENT_KINDS
 
 CLI = [sys.executable, '-m', 'ramming_sim.cli.main']
-QUICK = ['campaign', '--thickness', '4.5', '--thrust', '40', '--rams', '2', '--json']
+#: two rams of at most 30 s each (the paper model's run away to the time limit)
+QUICK = ['campaign', '--thickness', '4.5', '--thrust', '40', '--rams', '2', '--json',
+         '--sim-ram-time-limit', '30']
 
 
 def _run(args, **kwargs):
