@@ -165,15 +165,20 @@ def test_reported_ram_is_the_cores_ram_of_the_drawn_scenario(run):
         'ship.resistance_coefficient': 0.0, 'sim.ram_time_limit': 4.0},
         allowed_extra=NODE_SETTINGS)
     sim = Simulator(scenario)
+    thrust = float(row['thrust_kN_per_m']) * 1e3
     history = []
-    result = run_ram(sim, float(row['thrust_kN_per_m']) * 1e3, 1, sim.plate_edge, history)
+    first = run_ram(sim, thrust, 1, sim.plate_edge, history)
+    start = len(history)
+    result = run_ram(sim, thrust, 2, first.arrival_point, history)
+    history = history[start:]
     assert float(row['penetration_m']) == pytest.approx(result.penetration, rel=1e-12)
     assert float(row['max_pitch_deg']) == pytest.approx(result.max_pitch_deg, rel=1e-12)
     assert row['outcome'] == ('timed_out' if result.timed_out else 'stopped')
-    # penetration of a first ram: the furthest stem x from the initial ice edge (x = 0)
+    # penetration as the paper measures it: the second ram's furthest stem x beyond the
+    # first ram's (the first's from the initial edge at x = 0)
     furthest = max(bow_x((x, z, pitch), sim.hull.stem_waterline)
                    for _, x, z, pitch, *_ in history)
-    assert result.penetration == pytest.approx(furthest, abs=1e-9)
+    assert result.penetration == pytest.approx(furthest - first.arrival_point, abs=1e-9)
     assert result.max_pitch_deg == pytest.approx(
         math.degrees(max(sample[3] for sample in history)), abs=1e-9)
 

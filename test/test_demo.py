@@ -29,8 +29,9 @@ from ramming_sim.ros.topics import topic_table
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 BIN = Path(sys.executable).parent
-RAMS = 3
-DEMO_TIMEOUT = 720.0        # s wall: three rams up to the 120 s limit at real-time factor 3
+#: two rams: the second has a penetration (arrival minus the first's); a third adds minutes
+RAMS = 2
+DEMO_TIMEOUT = 720.0        # s wall: above the demo's own 600 s for its rams, plus the report
 #: the autopilot logs penetrations to the mm, the report computes them from the same samples
 PENETRATION_TOLERANCE = 2e-3    # m
 ODOMETRY_TOLERANCE = 0.01       # m

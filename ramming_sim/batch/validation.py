@@ -12,11 +12,14 @@ spreads of :data:`PROPERTY_SPREADS` about the scenario's values. Every draw is
 the next float above it). The limits are eight or more measured SDs away and
 the properties' spreads stay positive, so clipping is a guard, not a reshaping.
 
-Each drawn ram is one ram as a campaign's first: a fresh plate, the ship
-``sim.start_gap`` before its edge at the drawn speed, run by the core's
-:func:`~ramming_sim.core.ram.run_ram` with the initial edge as the previous
-arrival point (the autopilot's reference before its first ram), so
-penetration (arrival minus that edge) and max pitch are the ledger's.
+Each drawn ram is measured as the ship's were: the paper defines penetration
+as the distance between the arrival points of a ram and the one before it,
+so a sample is two consecutive rams of a campaign in the drawn ice (the
+core's :func:`~ramming_sim.core.ram.run_ram`, as
+:func:`~ramming_sim.core.ram.run_campaign` runs them) and the second is the
+one reported: it meets the crushed seat, or the new edge, that the first
+left, as every measured ram after the first did. Its penetration (arrival
+minus the first's) and max pitch are the ledger's.
 :func:`band_result` sets the simulated mean and SD beside the measured ones
 and checks issue 11's targets.
 """
@@ -169,7 +172,8 @@ def draw_protocol(bands, base, samples, seed):
 def run_band_ram(ram):
     """One drawn ram -> its row (what was drawn, penetration, max pitch, outcome).
 
-    Outcome 'stopped', 'timed_out' (the ram reached ``sim.ram_time_limit``)
+    The second of two consecutive rams (module docstring). Outcome
+    'stopped', 'timed_out' (the measured ram reached ``sim.ram_time_limit``)
     or 'unstable' (the core's NumericalInstabilityError: no result).
     Top-level, so it pickles to a pool or Dask worker.
     """
@@ -179,8 +183,10 @@ def run_band_ram(ram):
            'initial_speed_m_s': scenario.sim.initial_speed,
            'thrust_kN_per_m': ram.thrust_kn, **ram.properties}
     sim = Simulator(scenario)
+    thrust = ram.thrust_kn * 1e3
     try:
-        result = run_ram(sim, ram.thrust_kn * 1e3, 1, sim.plate_edge, [])
+        first = run_ram(sim, thrust, 1, sim.plate_edge, [])
+        result = run_ram(sim, thrust, 2, first.arrival_point, [])
     except NumericalInstabilityError:
         return {**row, 'penetration_m': None, 'max_pitch_deg': None, 'outcome': 'unstable'}
     return {**row, 'penetration_m': result.penetration, 'max_pitch_deg': result.max_pitch_deg,
