@@ -36,17 +36,32 @@ def _flatten(mapping, prefix=''):
     return flat
 
 
+def _yaml_problem(error):
+    """One line for a YAML error: where (line, column) and what."""
+    mark = getattr(error, 'problem_mark', None)
+    where = f'line {mark.line + 1}, column {mark.column + 1}: ' if mark else ''
+    return where + ' '.join(str(getattr(error, 'problem', None) or error).split())
+
+
 def read_parameters(path):
     """All ``ros__parameters`` of the ``ramming_sim`` node in a file, flattened."""
+    section_text = f'a "/**/{NODE_NAME}: ros__parameters:" mapping'
     try:
         with open(path, encoding='utf-8') as stream:
             document = yaml.safe_load(stream) or {}
-    except (OSError, yaml.YAMLError) as error:
-        raise ParameterError(f'{path}: cannot read the scenario file: {error}') from None
-    for key, section in document.items():
-        if key.strip('/').split('/')[-1] in (NODE_NAME, '**') and isinstance(section, dict):
+    except OSError as error:
+        raise ParameterError(f'{path}: cannot read the scenario file ({error.strerror}); '
+                             f'a scenario file is YAML with {section_text}') from None
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        raise ParameterError(f'{path}: not valid YAML ({_yaml_problem(error)}); the scenario '
+                             f'file is {section_text}') from None
+    sections = document.items() if isinstance(document, dict) else ()
+    for key, section in sections:
+        if (str(key).strip('/').split('/')[-1] in (NODE_NAME, '**') and isinstance(section, dict)
+                and isinstance(section.get('ros__parameters', {}), dict)):
             return _flatten(section.get('ros__parameters', {}))
-    raise ParameterError(f'{path}: no "/**/{NODE_NAME}: ros__parameters:" section')
+    raise ParameterError(f'{path}: no "/**/{NODE_NAME}: ros__parameters:" mapping, where a '
+                         'scenario file holds its parameters')
 
 
 def split_parameters(flat):

@@ -9,12 +9,13 @@ from dataclasses import dataclass, field
 import math
 
 from ..params import ParameterError, Scenario
+from ..user_error import UserError
 
 #: digits kept on the values of a range, so 3.0:5.0:0.1 gives 3.3 and not 3.3000000000000003
 RANGE_DIGITS = 10
 
 
-class BatchInputError(ValueError):
+class BatchInputError(UserError):
     """A batch flag cannot be understood; the message names the flag."""
 
 

@@ -34,10 +34,15 @@ def csv_row(row, header):
     return ['' if fields.get(name) is None else fields[name] for name in header]
 
 
+def table_paths(prefix):
+    """The JSON and CSV paths of ``--out PREFIX``."""
+    return f'{prefix}.json', f'{prefix}.csv'
+
+
 def write_table(prefix, document, rams):
     """``PREFIX.json`` (``document`` as is) and ``PREFIX.csv``; returns both paths."""
     rows = document['cases']
-    json_path, csv_path = f'{prefix}.json', f'{prefix}.csv'
+    json_path, csv_path = table_paths(prefix)
     with open(json_path, 'w', encoding='utf-8') as stream:
         json.dump(document, stream, indent=1)
         stream.write('\n')

@@ -4,6 +4,9 @@ Each ram starts level at design draft, ``sim.start_gap`` before the current
 ice edge, at the initial speed; the floes of the previous ram are cleared.
 The paper neglects open-water resistance, so the campaign sets
 ``ship.resistance_coefficient`` to 0 unless ``--resistance`` is given.
+The outputs are checked before the first ram (:mod:`.outputs`): an existing
+``--history`` file or ``--bag`` is refused unless ``--overwrite``; a full disk
+under ``--bag`` ends the campaign with exit 2, the bag readable up to it.
 """
 
 import csv
@@ -13,6 +16,7 @@ import sys
 from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
+from .outputs import add_overwrite_argument, new_file, writable_dir
 from .scenario_args import add_scenario_arguments, scenario_from_args
 
 
@@ -32,6 +36,7 @@ def add_arguments(parser):
     parser.add_argument('--thickness-profile', metavar='CSV',
                         help='ice thickness along the track: x [m], ice thickness [m], or a '
                         "monitoring CSV's EM column; replaces ice.thickness (docs/model.md)")
+    add_overwrite_argument(parser)
     add_scenario_arguments(parser)
 
 
@@ -92,10 +97,14 @@ def run(args):
         except ProfileFormatError as error:
             print(f'ramming-sim campaign: --thickness-profile {error}', file=sys.stderr)
             return 2
+    if args.history:
+        new_file(args.history, '--history', args.overwrite)
+    if args.figures:
+        writable_dir(args.figures, '--figures')
     recorder = None
     if args.bag:
         from ..logs.offline import CampaignBagRecorder
-        recorder = CampaignBagRecorder(args.bag, scenario)
+        recorder = CampaignBagRecorder(args.bag, scenario, overwrite=args.overwrite)
     try:
         campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder,
                                 keep_frames=bool(args.figures), profile=profile)

@@ -1,39 +1,35 @@
 """``ramming-sim export BAG -o log.csv``: a bag as Shirase II's ship-monitoring CSV.
 
 See :mod:`ramming_sim.logs.monitoring` for the columns. A damaged bag is
-exported as far as it is readable, with a warning; an unreadable one exits 2.
+exported as far as it is readable, with a warning; an unreadable one exits 2
+(:func:`ramming_sim.cli.main.main`). ``-o`` never replaces an existing file
+unless ``--overwrite`` is given, and never the bag itself.
 """
 
 import sys
 
-from mcap.exceptions import McapError
-
-from ..logs.bag_reader import BagError
+from ..logs.bag_reader import mcap_path
 from ..logs.monitoring import write_csv
 from ..logs.shiplog import from_bag
+from .outputs import add_overwrite_argument, new_file
 
 
 def add_arguments(parser):
     parser.add_argument('bag', help='bag directory or .mcap file')
     parser.add_argument('-o', '--output', default='-', metavar='CSV',
                         help='CSV file to write (default: standard output)')
+    add_overwrite_argument(parser)
 
 
 def run(args):
-    try:
-        log = from_bag(args.bag)
-    except (BagError, McapError) as error:
-        print(f'ramming-sim export: {error}', file=sys.stderr)
-        return 2
+    if args.output != '-':
+        new_file(args.output, '-o', args.overwrite, inputs=[args.bag, mcap_path(args.bag)])
+    log = from_bag(args.bag)
     if log.bag.damage:
         print(f'ramming-sim export: warning: {log.bag.damage}', file=sys.stderr)
     if args.output == '-':
         write_csv(log, sys.stdout)
         return 0
-    try:
-        with open(args.output, 'w', newline='', encoding='utf-8') as stream:
-            write_csv(log, stream)
-    except OSError as error:
-        print(f'ramming-sim export: {args.output}: {error.strerror}', file=sys.stderr)
-        return 2
+    with open(args.output, 'w', newline='', encoding='utf-8') as stream:
+        write_csv(log, stream)
     return 0

@@ -4,7 +4,11 @@ Each subcommand lives in its own module ``ramming_sim.cli.<name>`` with
 ``add_arguments(parser)`` and ``run(args) -> exit code``. Only the module
 of the command given is imported (the others pull in matplotlib, dask,
 rclpy or the compiled core), so ``--help`` and each command start fast.
-Parameter errors exit with code 2 and a one-line reason, never a traceback.
+Bad input and unusable files exit with code 2 and a one-line reason, never a
+traceback: a :class:`~ramming_sim.params.ParameterError`, a
+:class:`~ramming_sim.user_error.UserError` (unreadable bag or CSV, bad flag,
+unwritable output, full disk) or an ``OSError`` of a file, all turned into
+that line here.
 """
 
 import argparse
@@ -46,12 +50,16 @@ def main(argv=None):
     if args.command is None:
         parser.print_help()
         return 0
+    from ..nodes.command_line import refuse
     from ..params import ParameterError
+    from ..user_error import UserError
     try:
         return _module(args.command).run(args)
-    except ParameterError as error:
-        print(f'ramming-sim {args.command}: {error}', file=sys.stderr)
-        return 2
+    except (ParameterError, UserError) as error:
+        return refuse(f'ramming-sim {args.command}', error)
+    except OSError as error:
+        where = f'{error.filename}: ' if error.filename else ''
+        return refuse(f'ramming-sim {args.command}', f'{where}{error.strerror or error}')
 
 
 if __name__ == '__main__':

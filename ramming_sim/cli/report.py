@@ -5,16 +5,18 @@ LOG is a bag (directory or .mcap) or a CSV in the ship-monitoring layout of
 ``--measured`` the paper's measured Table 3 is set beside it. Writes the PNG
 figures of :mod:`ramming_sim.logs.plots` into DIR (default ``<LOG>_report``)
 and, for a bag, every ram's figures and GIF of :mod:`ramming_sim.logs.ram_figures`.
+The log is only read. An unreadable log, a log without a completed ram or an
+unwritable DIR exits 2 with one line (:func:`ramming_sim.cli.main.main`),
+DIR before anything is printed or drawn; a damaged bag is reported as far
+as it is readable, with a warning.
 """
 
 import os
 import sys
 
-from mcap.exceptions import McapError
-
 from ..logs import plots, report
-from ..logs.bag_reader import BagError
-from ..logs.monitoring import MonitoringFormatError
+from ..user_error import UserError
+from .outputs import writable_dir
 
 
 def add_arguments(parser):
@@ -26,22 +28,20 @@ def add_arguments(parser):
 
 
 def run(args):
-    try:
-        log = report.load(args.log)
-    except (BagError, McapError, MonitoringFormatError) as error:
-        print(f'ramming-sim report: {error}', file=sys.stderr)
-        return 2
-    if log.bag is not None and log.bag.damage:
-        print(f'ramming-sim report: warning: {log.bag.damage}', file=sys.stderr)
+    log = report.load(args.log)
+    damage = log.bag.damage if log.bag is not None else None
     ram_list = report.rams(log)
     if not ram_list:
-        print(f'ramming-sim report: {args.log}: no completed ram in the log', file=sys.stderr)
-        return 2
+        raise UserError(f'{args.log}: no completed ram in the log'
+                        + (f' (damaged: {damage})' if damage else ''))
+    out = args.out or os.path.normpath(args.log).rsplit('.', 1)[0] + '_report'
+    writable_dir(out, '--out')
+    if damage:
+        print(f'ramming-sim report: warning: {damage}', file=sys.stderr)
     print('\n'.join(report.ram_lines(ram_list, log)))
     print()
     measured = report.read_measured() if args.measured else None
     print('\n'.join(report.band_lines(report.bands(ram_list), measured)))
-    out = args.out or os.path.normpath(args.log).rsplit('.', 1)[0] + '_report'
     paths = list(plots.write_all(log, ram_list, out).values()) + ram_paths(log, ram_list, out)
     print()
     for path in paths:

@@ -6,7 +6,8 @@ case); ``--vary NAME=normal:MEAN,SD --samples N --seed S`` draws the cases
 instead. Cases run on ``--jobs`` local processes or, with ``--scheduler
 tcp://HOST:PORT``, on a Dask cluster; the table is the same either way.
 Each case is a campaign as ``ramming-sim campaign`` runs it (same scenario
-rules, open-water resistance 0 unless ``--resistance``).
+rules, open-water resistance 0 unless ``--resistance``). ``--out PREFIX`` is
+checked before the first case: existing tables are refused unless ``--overwrite``.
 """
 
 import json
@@ -15,9 +16,10 @@ import sys
 from ..batch.cases import BatchInputError, grid_cases, parse_values, scenario_with
 from ..batch.montecarlo import parse_vary, sample_cases
 from ..batch.runner import run_cases
-from ..batch.table import monte_carlo_spread, write_table
+from ..batch.table import monte_carlo_spread, table_paths, write_table
 from ..params import check_ram_thrust
 from .campaign import campaign_scenario
+from .outputs import add_overwrite_argument, new_file
 from .scenario_args import add_scenario_arguments
 
 PROG = 'ramming-sim sweep'
@@ -41,6 +43,7 @@ def add_arguments(parser):
     parser.add_argument('--samples', type=int, help='Monte Carlo samples (with --vary)')
     parser.add_argument('--seed', type=int, default=0, help='Monte Carlo seed (default 0)')
     parser.add_argument('--out', metavar='PREFIX', help='write PREFIX.json and PREFIX.csv')
+    add_overwrite_argument(parser)
     parser.add_argument('--json', action='store_true', help='print the JSON table')
     parser.add_argument('--no-progress', action='store_true', help='no progress bar on stderr')
     # the per-case thickness is an override on top of the campaign's base scenario
@@ -61,6 +64,8 @@ def _check(args):
         raise BatchInputError('--samples needs at least one --vary')
     if args.samples is not None and args.samples < 1:
         raise BatchInputError('--samples must be at least 1')
+    for path in table_paths(args.out) if args.out else ():
+        new_file(path, '--out', args.overwrite)
 
 
 def _single(flag, values):
@@ -119,13 +124,9 @@ def print_table(document, stream=None):
 
 
 def run(args):
-    try:
-        cases, monte_carlo = build_cases(args)
-        rows = run_cases(cases, jobs=args.jobs or 1, scheduler=args.scheduler,
-                         progress=not args.no_progress)
-    except BatchInputError as error:
-        print(f'{PROG}: {error}', file=sys.stderr)
-        return 2
+    cases, monte_carlo = build_cases(args)
+    rows = run_cases(cases, jobs=args.jobs or 1, scheduler=args.scheduler,
+                     progress=not args.no_progress)
     document = {'rams': args.rams, 'cases': rows}
     if monte_carlo is not None:
         document['monte_carlo'] = {**monte_carlo, 'spread': monte_carlo_spread(rows)}

@@ -19,8 +19,13 @@ from mcap.stream_reader import StreamReader
 from mcap_ros2.decoder import DecoderFactory
 import yaml
 
+from ..user_error import UserError
 
-class BagError(Exception):
+#: what this package reads: ``cdr`` channels with ``ros2msg`` schemas (the ros2 profile)
+ROS2_ENCODINGS = ('cdr', 'ros2msg')
+
+
+class BagError(UserError):
     """A path is not a readable bag; the message is one line for the user."""
 
 
@@ -104,19 +109,17 @@ class Bag:
     def _scan(self, reason):
         """Record by record up to the first damaged record (a truncated or corrupt file)."""
         messages = []
-        try:
-            with open(self.path, 'rb') as stream:
-                for record in StreamReader(stream, record_size_limit=1 << 30).records:
-                    if isinstance(record, Schema):
-                        self.schemas[record.id] = record
-                    elif isinstance(record, Channel):
-                        self.channels[record.id] = record
-                    elif isinstance(record, Message):
-                        messages.append(record)
-                    elif isinstance(record, Metadata):
-                        self.metadata[record.name] = dict(record.metadata)
-        except Exception as error:  # any failure to decode a record is damage from here on
-            reason = error
+        for record in readable_records(self.path):
+            if isinstance(record, Schema):
+                self.schemas[record.id] = record
+            elif isinstance(record, Channel):
+                self.channels[record.id] = record
+            elif isinstance(record, Message):
+                messages.append(record)
+            elif isinstance(record, Metadata):
+                self.metadata[record.name] = dict(record.metadata)
+            elif isinstance(record, Exception):
+                reason = record
         messages = [m for m in messages if m.channel_id in self.channels]
         messages.sort(key=lambda m: m.log_time)
         self._messages = messages
@@ -163,6 +166,16 @@ class Bag:
             yield RawMessage(channel.topic, self._type(channel), m.log_time, m.publish_time,
                              bytes(m.data))
 
+    def check_ros2(self, topics):
+        """Refuse, naming the first, ``topics`` whose channel is not cdr with a ros2msg schema."""
+        for channel in self.channels.values():
+            schema = self.schemas.get(channel.schema_id)
+            found = (channel.message_encoding, schema.encoding if schema else 'no')
+            if channel.topic in topics and found != ROS2_ENCODINGS:
+                raise BagError(f'{self.path}: {channel.topic} is {found[0]!r} with {found[1]!r} '
+                               f'schema; a ros2 bag has {ROS2_ENCODINGS[0]!r} channels with '
+                               f'{ROS2_ENCODINGS[1]!r} schemas')
+
     def decode(self, message):
         """The message object of a :class:`RawMessage`, from the bag's schema of its topic."""
         if message.topic not in self._decoders:
@@ -172,9 +185,32 @@ class Bag:
         decoder = self._decoders[message.topic]
         if decoder is None:
             raise BagError(f'{self.path}: cannot decode {message.topic} ({message.type_name})')
-        return decoder(message.data)
+        try:
+            return decoder(message.data)
+        except Exception as error:  # the schema or the bytes do not match: bad input
+            raise BagError(f'{self.path}: {message.topic} at log time {message.log_time} ns '
+                           f'does not decode as {message.type_name} '
+                           f'({type(error).__name__}: {error})') from None
 
     def decoded(self, topics=None):
         """(topic, log_time ns, message object) in log-time order, optionally of ``topics``."""
         for message in self.messages(topics):
             yield message.topic, message.log_time, self.decode(message)
+
+
+def readable_records(path):
+    """The records of an MCAP file up to its first damaged one, then the damage (an exception).
+
+    Streaming, so counting what a cut file holds (:func:`readable_messages`)
+    keeps nothing in memory.
+    """
+    try:
+        with open(path, 'rb') as stream:
+            yield from StreamReader(stream, record_size_limit=1 << 30).records
+    except Exception as error:  # any failure to decode a record is damage from here on
+        yield error
+
+
+def readable_messages(path):
+    """How many messages of an MCAP file, intact or cut, can be read back."""
+    return sum(isinstance(record, Message) for record in readable_records(path))

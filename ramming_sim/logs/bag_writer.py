@@ -7,15 +7,21 @@ Layout: a directory ``<name>/`` holding ``<name>_0.mcap`` and a Jazzy
 and ``topic_type_hash``, zstd chunks with message indexes, and at the end the
 ``rosbag2`` metadata record rosbag2 writes. The file has no user-space buffer,
 so every finished chunk reaches the operating system at once: a hard kill loses
-only the chunk being filled; small chunks keep that loss small.
+only the chunk being filled; small chunks keep that loss small. A failed write
+(a full disk) raises :class:`BagWriteError` once, naming the file and how many
+messages it holds readable; the file is left as it is, a cut bag the reader
+reads up to the failure (the summary and ``metadata.yaml`` cannot be written).
 """
 
+from contextlib import contextmanager
 import os
 import shutil
 
 from mcap.writer import CompressionType, Writer
 import yaml
 
+from ..user_error import UserError
+from .bag_reader import readable_messages
 from .schemas import definition, type_hash
 
 #: bytes of messages per chunk: about 0.5 s of the sim's topics, the most a hard kill loses
@@ -28,6 +34,10 @@ _COMPRESSION = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
 
 class BagExistsError(FileExistsError):
     """The output bag exists and overwriting was not asked for."""
+
+
+class BagWriteError(UserError):
+    """The bag cannot be created or written (no such directory, read-only, full disk)."""
 
 
 def _duration(value):
@@ -56,7 +66,11 @@ def _prepare(path, overwrite):
                                   for e in entries):
             raise BagExistsError(f'{path}: exists and is not a bag; not replacing it')
         shutil.rmtree(path)
-    os.makedirs(path)
+    try:
+        os.makedirs(path)
+    except OSError as error:
+        raise BagWriteError(f'{path}: cannot create the bag directory ({error.strerror}); '
+                            'give a path in a writable directory') from None
 
 
 class _DirectFile:
@@ -87,44 +101,65 @@ class BagWriter:
         self.path = os.path.abspath(path)
         _prepare(self.path, overwrite)
         self.file_name = os.path.basename(self.path.rstrip(os.sep)) + '_0.mcap'
+        self.closed = False
+        self.failed = None      # the BagWriteError once a write failed
         self._stream = _DirectFile(os.path.join(self.path, self.file_name))
         self._writer = Writer(self._stream, chunk_size=chunk_size,
                               compression=_COMPRESSION[compression])
-        self._writer.start(profile='ros2', library='ramming_sim rosbag2-mcap writer')
+        with self._guard():
+            self._writer.start(profile='ros2', library='ramming_sim rosbag2-mcap writer')
         self._schemas = {}
         self._topics = {}       # name -> [channel id, type, qos list, count]
         self._start = None
         self._end = None
-        self.closed = False
+
+    @contextmanager
+    def _guard(self):
+        """Turn a failed write into one :class:`BagWriteError`; the file stays as written."""
+        if self.failed is not None:
+            raise self.failed
+        try:
+            yield
+        except OSError as error:
+            self._stream.close()
+            self.closed = True
+            file = os.path.join(self.path, self.file_name)
+            self.failed = BagWriteError(
+                f'{(error.strerror or str(error)).lower()} writing {error.filename or file}: '
+                f'the bag holds the {readable_messages(file)} messages written before')
+            raise self.failed from None
 
     def add_topic(self, topic, type_name, qos_profiles=()):
         """Register ``topic`` of ``type_name`` ('pkg/msg/Type') offered with ``qos_profiles``."""
         if topic in self._topics:
             return
-        if type_name not in self._schemas:
-            self._schemas[type_name] = self._writer.register_schema(
-                type_name, 'ros2msg', definition(type_name).encode())
-        profiles = [qos_dict(q) for q in qos_profiles]
-        channel = self._writer.register_channel(
-            topic, 'cdr', self._schemas[type_name],
-            {'offered_qos_profiles': yaml.safe_dump(profiles, sort_keys=False).strip()
-             if profiles else '',
-             'topic_type_hash': type_hash(type_name)})
+        with self._guard():
+            if type_name not in self._schemas:
+                self._schemas[type_name] = self._writer.register_schema(
+                    type_name, 'ros2msg', definition(type_name).encode())
+            profiles = [qos_dict(q) for q in qos_profiles]
+            channel = self._writer.register_channel(
+                topic, 'cdr', self._schemas[type_name],
+                {'offered_qos_profiles': yaml.safe_dump(profiles, sort_keys=False).strip()
+                 if profiles else '',
+                 'topic_type_hash': type_hash(type_name)})
         self._topics[topic] = [channel, type_name, profiles, 0]
 
     def write(self, topic, log_time, data, publish_time=None):
         """One serialized message; times in ns (simulated time for this package's bags)."""
         entry = self._topics[topic]
         entry[3] += 1
-        self._writer.add_message(entry[0], log_time=log_time, data=bytes(data),
-                                 publish_time=log_time if publish_time is None
-                                 else publish_time, sequence=entry[3])
+        with self._guard():
+            self._writer.add_message(entry[0], log_time=log_time, data=bytes(data),
+                                     publish_time=log_time if publish_time is None
+                                     else publish_time, sequence=entry[3])
         self._start = log_time if self._start is None else min(self._start, log_time)
         self._end = log_time if self._end is None else max(self._end, log_time)
 
     def add_metadata(self, name, data):
         """An MCAP metadata record (string keys and values), e.g. the scenario."""
-        self._writer.add_metadata(name, {str(k): str(v) for k, v in data.items()})
+        with self._guard():
+            self._writer.add_metadata(name, {str(k): str(v) for k, v in data.items()})
 
     def bag_info(self):
         """The ``rosbag2_bagfile_information`` mapping of metadata.yaml."""
@@ -149,16 +184,18 @@ class BagWriter:
             'custom_data': None, 'ros_distro': 'jazzy'}
 
     def close(self):
-        """Finish the MCAP (summary, indexes) and write metadata.yaml. Idempotent."""
+        """Finish the MCAP (summary, indexes) and write metadata.yaml. Idempotent; after a
+        failed write it does nothing (the file keeps what reached it)."""
         if self.closed:
             return
-        self.closed = True
         info = self.bag_info()
-        self._writer.add_metadata('rosbag2', {'serialized_metadata': yaml.safe_dump(
-            info, sort_keys=False)})
-        self._writer.finish()
+        with self._guard():
+            self._writer.add_metadata('rosbag2', {'serialized_metadata': yaml.safe_dump(
+                info, sort_keys=False)})
+            self._writer.finish()
+            tmp = os.path.join(self.path, 'metadata.yaml.tmp')
+            with open(tmp, 'w', encoding='utf-8') as stream:
+                yaml.safe_dump({'rosbag2_bagfile_information': info}, stream, sort_keys=False)
         self._stream.close()
-        tmp = os.path.join(self.path, 'metadata.yaml.tmp')
-        with open(tmp, 'w', encoding='utf-8') as stream:
-            yaml.safe_dump({'rosbag2_bagfile_information': info}, stream, sort_keys=False)
+        self.closed = True
         os.replace(tmp, os.path.join(self.path, 'metadata.yaml'))

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from ..user_error import UserError
 from .shiplog import NS, Series, ShipLog
 
 KNOT = 1852.0 / 3600.0          # m/s
@@ -20,7 +21,7 @@ COLUMNS = ('time [s]', 'position [m]', 'speed over ground [kt]', 'pitch [deg]',
            'roll [deg]', 'thrust [kN]', 'ice thickness [m]')
 
 
-class MonitoringFormatError(ValueError):
+class MonitoringFormatError(UserError):
     """A CSV is not in the monitoring layout; the message is one line."""
 
 
@@ -53,12 +54,30 @@ def write_csv(log, stream):
     writer.writerows(rows(log))
 
 
-def _number(text, line, column):
+def _number(path, text, line, column):
     try:
         return float(text) if text.strip() else math.nan
     except ValueError:
-        raise MonitoringFormatError(f'line {line}: {column} = {text!r} is not a number'
+        raise MonitoringFormatError(f'{path}: line {line}: {column} = {text!r} is not a number'
                                     ) from None
+
+
+def _check_header(path, table):
+    """Refuse a CSV whose first row is not :data:`COLUMNS`, naming what is missing."""
+    header = tuple(c.strip() for c in table[0][:len(COLUMNS)]) if table else ()
+    if header == COLUMNS:
+        return
+    missing = [c for c in COLUMNS if c not in header]
+    what = f'missing column(s) {", ".join(missing)}' if missing else 'columns out of order'
+    raise MonitoringFormatError(f'{path}: {what}; the monitoring layout is '
+                                f'{",".join(COLUMNS)}')
+
+
+def _row(path, row, line):
+    if len(row) < len(COLUMNS):
+        raise MonitoringFormatError(f'{path}: line {line}: {len(row)} cells, the monitoring '
+                                    f'layout has {len(COLUMNS)} ({",".join(COLUMNS)})')
+    return [_number(path, v, line, c) for v, c in zip(row, COLUMNS)]
 
 
 def read_csv(path):
@@ -73,10 +92,9 @@ def read_csv(path):
             table = list(csv.reader(stream))
     except (OSError, UnicodeDecodeError) as error:
         raise MonitoringFormatError(f'{path}: cannot read: {error}') from None
-    if not table or tuple(c.strip() for c in table[0][:len(COLUMNS)]) != COLUMNS:
-        raise MonitoringFormatError(f'{path}: header is not {",".join(COLUMNS)}')
-    data = np.array([[_number(v, n, c) for v, c in zip(r, COLUMNS)]
-                     for n, r in enumerate(table[1:], start=2) if r], dtype=float)
+    _check_header(path, table)
+    data = np.array([_row(path, r, n) for n, r in enumerate(table[1:], start=2) if r],
+                    dtype=float)
     if len(data) < 2:
         raise MonitoringFormatError(f'{path}: fewer than two samples')
     t_ns = np.round(data[:, 0] * NS).astype(np.int64)

@@ -11,10 +11,9 @@ file rebuilds the scene; the ram start times go in at the end.
 
 from rclpy.serialization import serialize_message
 
-from ..params import ParameterError
 from ..ros.messages import build
 from ..ros.topics import PublishSchedule, topic_table
-from .bag_writer import BagExistsError, BagWriter
+from .bag_writer import BagWriter
 from .scene import CAMPAIGN_RECORD, SCENARIO_RECORD, campaign_record, scenario_record
 from .schemas import type_name_of
 
@@ -28,11 +27,7 @@ class CampaignBagRecorder:
     """Write a campaign as the bag a live recording of the sim node would give."""
 
     def __init__(self, path, scenario, publish_rate=100.0, overwrite=False):
-        try:
-            self.writer = BagWriter(path, overwrite=overwrite)
-        except BagExistsError as error:
-            # the campaign command reports bad input as a ParameterError (exit 2)
-            raise ParameterError(str(error)) from None
+        self.writer = BagWriter(path, overwrite=overwrite)
         self.dt = scenario.sim.dt
         topics = [t for t in topic_table(publish_rate) if not t.live_only]
         self.schedule = PublishSchedule(topics, self.dt)
@@ -63,6 +58,8 @@ class CampaignBagRecorder:
                               ns, serialize_message(build(topic.name, sim, ns)))
 
     def close(self):
-        self.writer.add_metadata(CAMPAIGN_RECORD,
-                                 campaign_record(self.thrust or 0.0, self.ram_starts))
+        """Finish the bag with the ram start times; after a failed write, leave it as it is."""
+        if self.writer.failed is None:
+            self.writer.add_metadata(CAMPAIGN_RECORD,
+                                     campaign_record(self.thrust or 0.0, self.ram_starts))
         self.writer.close()

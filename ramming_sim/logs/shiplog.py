@@ -99,12 +99,13 @@ class ShipLog:
         return next((n for n in self.bag.topics() if n.endswith('floes')), None)
 
 
-def _find_namespace(topics):
+def _find_namespace(bag, topics):
     """The namespace of the sim's topics: the prefix of the Odometry topic ending in odom."""
     for name, topic in topics.items():
         if name.endswith('odom') and topic.type_name == 'nav_msgs/msg/Odometry':
             return name[:-len('odom')]
-    raise BagError('no nav_msgs/msg/Odometry topic named .../odom in the bag')
+    raise BagError(f'{bag.path}: no nav_msgs/msg/Odometry topic named .../odom (the bag has '
+                   f'{", ".join(sorted(topics)) or "no topics"}); a bag of the sim is needed')
 
 
 def _bow_up(q):
@@ -130,9 +131,10 @@ def from_bag(path):
     """A :class:`ShipLog` of a bag directory or .mcap file."""
     bag = Bag(path)
     topics = bag.topics()
-    ns = _find_namespace(topics)
+    ns = _find_namespace(bag, topics)
     names = {k: ns + k for k in ('odom', 'thrust', 'ice_thickness', 'ice_force',
                                  'ice_force/contact', 'ice_force/friction')}
+    bag.check_ros2(names.values())
     odom, scalars, forces = [], {'thrust': [], 'ice_thickness': []}, {}
     topic_of = {v: k for k, v in names.items()}
     for topic, log_time, msg in bag.decoded(list(names.values())):

@@ -21,7 +21,9 @@ time); for the others, the simulated time when they were published
 subscribed as the time base, recorded or not). The scenario record (every
 parameter, hull geometry) comes from the parameter service of the node
 publishing ``odom``. SIGINT and SIGTERM finalise the bag (exit 0); a bad
-parameter or an existing bag exits 2 with a one-line reason.
+parameter, an existing bag or an output that cannot be created exits 2 with a
+one-line reason, and so does a failed write (a full disk): the line says how
+many messages the bag holds, readable as a cut bag.
 """
 
 import argparse
@@ -199,7 +201,7 @@ def record(node, stop):
     """Create the bag and record until SIGINT or SIGTERM; the exit code."""
     from rclpy.executors import SingleThreadedExecutor
 
-    from ..logs.bag_writer import CHUNK_SIZE, BagExistsError, BagWriter
+    from ..logs.bag_writer import CHUNK_SIZE, BagExistsError, BagWriteError, BagWriter
     node.declare_parameter('output', '')
     node.declare_parameter('overwrite', False)
     node.declare_parameter('topics', sorted(known_topics()))
@@ -218,8 +220,8 @@ def record(node, stop):
                            chunk_size=value['chunk_size'], compression=value['compression'])
     except BagExistsError as error:
         return refuse(NODE_NAME, f'{error} (-p overwrite:=true replaces a bag)')
-    except OSError as error:
-        return refuse(NODE_NAME, error)
+    except BagWriteError as error:
+        return refuse(NODE_NAME, f'output = {error}')
     recorder = RecorderNode(node, writer, list(value['topics']), value['queue_depth'])
     executor = SingleThreadedExecutor()
     executor.add_node(node)
@@ -236,8 +238,11 @@ def record(node, stop):
         deadline = time.monotonic() + DRAIN_TIME    # take what is already queued
         while time.monotonic() < deadline:
             executor.spin_once(timeout_sec=SPIN_TIMEOUT)
+    except BagWriteError as error:
+        return refuse(NODE_NAME, error)
     finally:
-        recorder.release_held(final=True)
+        if writer.failed is None:
+            recorder.release_held(final=True)
         writer.close()
     node.get_logger().info(f'{stop.signal_name}: wrote {recorder.count} messages to '
                            f'{writer.path}')

@@ -6,7 +6,8 @@ topic with the recorded QoS (reliability, durability), at wall time
 ``start + (log time - first log time) / rate``; ``/clock`` follows the log
 time (the recorded ``/clock`` is not replayed; ``--no-clock`` replays it
 instead of generating it). A damaged file replays what is readable, saying
-so; an unreadable one exits 2 with one line. SIGINT and SIGTERM stop (exit 0).
+so; an unreadable one, or one whose channels are not cdr with ros2msg schemas
+(a foreign MCAP), exits 2 with one line. SIGINT and SIGTERM stop (exit 0).
 """
 
 import argparse
@@ -68,7 +69,7 @@ def play(node, bag, topics, args, stop):
         publishers = {t: node.create_publisher(message_class(recorded[t].type_name), t,
                                                _qos(recorded[t].qos_profiles)) for t in topics}
     except DefinitionNotFoundError as error:
-        return refuse(NODE_NAME, error)
+        return refuse(NODE_NAME, f'{bag.path}: {error}')
     clock_pub = None
     if not args.no_clock:
         from rosgraph_msgs.msg import Clock
@@ -117,6 +118,10 @@ def main(argv=None):
     if missing:
         return refuse(NODE_NAME, f'{missing[0]}: not in the bag (it has '
                                  f'{", ".join(sorted(recorded))})')
+    try:
+        bag.check_ros2(topics)
+    except BagError as error:
+        return refuse(NODE_NAME, error)
     import rclpy
     from rclpy.signals import SignalHandlerOptions
     rclpy.init(args=[NODE_NAME, *ros], signal_handler_options=SignalHandlerOptions.NO)

@@ -1,0 +1,61 @@
+"""Output paths of the batch commands, checked before any work is done.
+
+A command that would compute for minutes and then fail to write, or
+silently replace a file, loses work or a record. :func:`new_file` refuses
+an existing file unless ``--overwrite`` is given (never the command's own
+input) and a place where no file can be created; :func:`writable_dir`
+creates a directory and proves it writable. Both raise a
+:class:`~ramming_sim.user_error.UserError` naming the flag and the path.
+"""
+
+import os
+import tempfile
+
+from ..user_error import UserError
+
+OVERWRITE_HELP = 'replace existing output files (without it they are refused)'
+
+
+def add_overwrite_argument(parser):
+    parser.add_argument('--overwrite', action='store_true', help=OVERWRITE_HELP)
+
+
+def _probe(directory, flag, path):
+    try:
+        with tempfile.TemporaryFile(dir=directory or '.'):
+            pass
+    except OSError as error:
+        raise UserError(f'{flag} {path}: cannot write there ({error.strerror}); '
+                        'give a path in a writable directory') from None
+
+
+def _within(path, other):
+    path, other = os.path.realpath(path), os.path.realpath(other)
+    return os.path.commonpath([path, other]) == other
+
+
+def new_file(path, flag, overwrite=False, inputs=()):
+    """Refuse ``path`` as the output of ``flag`` unless a new file can be written there.
+
+    ``inputs`` are the command's input files and directories: the output may
+    be neither one of them nor inside one (a bag directory), overwrite or not.
+    """
+    if os.path.isdir(path):
+        raise UserError(f'{flag} {path}: is a directory; give a file name')
+    if any(_within(path, i) for i in inputs):
+        raise UserError(f'{flag} {path}: is or is inside the input; give another file name')
+    if os.path.lexists(path):
+        if not overwrite:
+            raise UserError(f'{flag} {path}: exists; refusing to overwrite it '
+                            '(--overwrite replaces it)')
+    _probe(os.path.dirname(path), flag, path)
+
+
+def writable_dir(path, flag):
+    """Create directory ``path`` of ``flag`` (an existing one is fine) and prove it writable."""
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as error:
+        raise UserError(f'{flag} {path}: cannot create the directory ({error.strerror}); '
+                        'give a path in a writable directory') from None
+    _probe(path, flag, path)
