@@ -8,7 +8,7 @@ restoring the state first, and taking differences: every stage sees the
 inputs it has in a real step. First-call cost (numba cache load, or
 compilation with ``--cold``) is printed separately and excluded. Usage::
 
-    .venv/bin/python bench/bench_ram.py [--cold] [--config FILE]
+    .venv/bin/python bench/bench_ram.py [--cold] [--config FILE] [--model NAME]
 """
 
 import argparse
@@ -26,6 +26,7 @@ from ramming_sim.core.contact import detect_floe_contacts
 from ramming_sim.core.ram import SAMPLE_PERIOD, run_campaign
 from ramming_sim.core.simulator import Simulator
 from ramming_sim.core.step import _contacts, _failure, _forces, _impulses, _integrate
+from ramming_sim.models import PRESETS
 from ramming_sim.scenario_file import load_scenario
 
 THRUST = 40e3  # N per m of breadth
@@ -168,8 +169,10 @@ def main():
     parser.add_argument('--cold', action='store_true',
                         help='also time compilation from an empty numba cache (~20-40 s)')
     parser.add_argument('--rounds', type=int, default=3, help='timed rams, fastest kept')
+    parser.add_argument('--model', choices=sorted(PRESETS), help='model preset (default the '
+                        "scenario file's)")
     args = parser.parse_args()
-    scenario = load_scenario(args.config, OVERRIDES, NODE_SETTINGS)
+    scenario = load_scenario(args.config, OVERRIDES, NODE_SETTINGS, model=args.model)
     print(f'one ram: h = {scenario.ice.thickness:g} m, {THRUST / 1e3:g} kN/m, '
           f'{scenario.sim.initial_speed:g} m/s, dt = {scenario.sim.dt:g} s, floes on '
           f'(up to {int(scenario.sim.max_floes)}); {os.cpu_count()} CPUs, '

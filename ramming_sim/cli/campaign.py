@@ -91,12 +91,8 @@ def run(args):
     scenario = campaign_scenario(args)
     profile = None
     if args.thickness_profile:
-        from ..logs.thickness_profile import ProfileFormatError, read_thickness_profile
-        try:
-            profile = read_thickness_profile(args.thickness_profile)
-        except ProfileFormatError as error:
-            print(f'ramming-sim campaign: --thickness-profile {error}', file=sys.stderr)
-            return 2
+        from ..logs.thickness_profile import read_thickness_profile
+        profile = read_thickness_profile(args.thickness_profile)
     if args.history:
         new_file(args.history, '--history', args.overwrite)
     if args.figures:

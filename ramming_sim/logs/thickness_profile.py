@@ -15,17 +15,28 @@ import csv
 import numpy as np
 
 from ..core.profile import ThicknessProfile
+from ..user_error import UserError
 from .monitoring import COLUMNS, MonitoringFormatError, read_csv
 
 PROFILE_COLUMNS = ('x [m]', 'ice thickness [m]')
 
 
-class ProfileFormatError(ValueError):
+class ProfileFormatError(UserError):
     """A CSV that gives no thickness profile; the message is one line."""
 
 
-def read_thickness_profile(path):
-    """The :class:`ThicknessProfile` of a profile CSV or of a monitoring CSV's EM column."""
+def read_thickness_profile(path, flag='--thickness-profile'):
+    """The :class:`ThicknessProfile` of a profile CSV or of a monitoring CSV's EM column.
+
+    Errors name ``flag`` and the file.
+    """
+    try:
+        return _read(path)
+    except ProfileFormatError as error:
+        raise ProfileFormatError(f'{flag} {error}') from None
+
+
+def _read(path):
     try:
         with open(path, newline='', encoding='utf-8') as stream:
             table = [row for row in csv.reader(stream) if row]
