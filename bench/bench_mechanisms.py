@@ -35,7 +35,8 @@ def main():
         sim.advance(STEPS, THRUST)
         wall = time.perf_counter() - start
         simulated = STEPS * scenario.sim.dt
-        print(f'  {name:<12} {simulated / wall:7.0f}x real time, {wall / STEPS * 1e6:6.1f} us/step')
+        print(f'  {name:<12} {simulated / wall:7.0f}x real time, '
+              f'{wall / STEPS * 1e6:6.1f} us/step')
 
 
 if __name__ == '__main__':
