@@ -45,6 +45,7 @@
       ram_time_limit: 120.0        # s
       ram_end_speed: 0.05          # m/s astern
       ram_end_duration: 1.0        # s
+      ram_stuck_duration: 10.0     # s standing still (pinned by thrust) also ends a ram
       ice_column_spacing: 0.05     # m
       contact_tolerance: 0.01      # m
       floe_circle_spacing: 0.5     # m

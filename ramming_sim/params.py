@@ -171,6 +171,10 @@ class SimParams(_Validated):
                               'astern speed of the centre of gravity that ends a ram')
     ram_end_duration: float = _p(1.0, 0.0, 60.0, 's',
                                  'time the astern speed must last to end a ram')
+    ram_stuck_duration: float = _p(10.0, 0.0, 600.0, 's',
+                                   'a ram also ends when the ship has stood still (below '
+                                   'ram_end_speed) this long, pinned by its thrust (0 = never)',
+                                   low_open=False)
     ice_column_spacing: float = _p(0.05, 0.001, 1.0, 'm',
                                    'spacing of the ice contact circles on the plate')
     contact_tolerance: float = _p(0.01, 0.0, 0.5, 'm',

@@ -69,6 +69,21 @@ def test_ram_end_rule():
     assert late.update(5.0, 3.0, True) and late.timed_out
 
 
+def test_a_ship_pinned_by_its_thrust_ends_its_ram_after_the_stuck_duration():
+    end = RamEnd(speed=0.05, duration=1.0, time_limit=100.0, stuck_duration=10.0)
+    assert not end.update(0.0, 0.0, False)       # at rest before contact does not count
+    assert not end.update(1.0, 2.0, True)
+    assert not end.update(2.0, 0.01, True)       # stops against the ice
+    assert not end.update(11.9, -0.01, True)
+    assert not end.update(12.0, 0.2, True)       # moves again: the clock restarts
+    assert not end.update(12.5, 0.0, True)
+    assert not end.update(22.4, 0.0, True)
+    assert end.update(22.5, 0.0, True) and not end.timed_out
+    never = RamEnd(stuck_duration=0.0, time_limit=100.0)
+    never.update(0.0, 1.0, True)
+    assert not never.update(99.0, 0.0, True)
+
+
 @pytest.mark.slow
 def test_average_penetration_falls_as_the_ice_thickens():
     cases = [(3.0, 35e3), (3.5, 35e3), (4.0, 40e3), (4.5, 40e3), (5.0, 45e3)]

@@ -113,7 +113,9 @@ class _Ram:
     def __init__(self, settings, sample):
         from ..core.ram import RamEnd
         self.end = RamEnd(speed=settings.stop_speed, duration=settings.stop_duration,
-                          time_limit=settings.ram_time_limit, start_time=sample.time)
+                          time_limit=settings.ram_time_limit,
+                          stuck_duration=_SIM_DEFAULTS.ram_stuck_duration,
+                          start_time=sample.time)
         self.arrival = -math.inf
         self.max_pitch = -math.inf
         self.impact = sample.vx

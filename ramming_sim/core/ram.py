@@ -19,23 +19,29 @@ SAMPLE_PERIOD = 0.01
 class RamEnd:
     """A ram ends when, after first contact, vx < -speed has lasted ``duration`` s.
 
-    Or at ``time_limit`` s after its start (then ``timed_out``). Feed it
-    samples in time order with :meth:`update`; it returns True once ended.
+    Or when the ship has stood still (|vx| < speed) for ``stuck_duration`` s,
+    pinned against the ice by its thrust, which never takes it astern (0:
+    never); or at ``time_limit`` s after its start (then ``timed_out``).
+    Feed it samples in time order with :meth:`update`; it returns True once
+    ended.
     """
 
     speed: float = 0.05
     duration: float = 1.0
     time_limit: float = 120.0
+    stuck_duration: float = 10.0
     start_time: float = 0.0
     first_contact: float = math.nan
     astern_since: float = math.nan
+    still_since: float = math.nan
     ended: bool = False
     timed_out: bool = False
 
     @classmethod
     def for_scenario(cls, sim_params, start_time=0.0):
         return cls(speed=sim_params.ram_end_speed, duration=sim_params.ram_end_duration,
-                   time_limit=sim_params.ram_time_limit, start_time=start_time)
+                   time_limit=sim_params.ram_time_limit,
+                   stuck_duration=sim_params.ram_stuck_duration, start_time=start_time)
 
     def update(self, time, vx, touching):
         """Take one sample; True once the ram has ended."""
@@ -43,16 +49,24 @@ class RamEnd:
             return True
         if touching and math.isnan(self.first_contact):
             self.first_contact = time
-        if not math.isnan(self.first_contact) and vx < -self.speed:
-            if math.isnan(self.astern_since):
-                self.astern_since = time
-            if time - self.astern_since >= self.duration - 1e-9:
-                self.ended = True
-        else:
-            self.astern_since = math.nan
+        contact = not math.isnan(self.first_contact)
+        self.astern_since = self._since(self.astern_since, time, contact and vx < -self.speed)
+        self.still_since = self._since(self.still_since, time,
+                                       contact and abs(vx) < self.speed)
+        if time - self.astern_since >= self.duration - 1e-9 or (
+                self.stuck_duration > 0.0
+                and time - self.still_since >= self.stuck_duration - 1e-9):
+            self.ended = True
         if not self.ended and time - self.start_time >= self.time_limit - 1e-9:
             self.ended = self.timed_out = True
         return self.ended
+
+    @staticmethod
+    def _since(since, time, holds):
+        """When a condition that ``holds`` now began (nan when it does not hold)."""
+        if not holds:
+            return math.nan
+        return time if math.isnan(since) else since
 
 
 def bow_x(pose, stem):
