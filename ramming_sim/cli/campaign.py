@@ -17,7 +17,7 @@ from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
 from .outputs import add_overwrite_argument, new_file, writable_dir
-from .scenario_args import add_scenario_arguments, scenario_from_args
+from .scenario_args import add_resistance_argument, add_scenario_arguments, scenario_from_args
 
 
 def add_arguments(parser):
@@ -26,8 +26,7 @@ def add_arguments(parser):
                         help='constant thrust [kN per m of breadth] (default 40)')
     parser.add_argument('--initial-speed', type=float, help='speed at ram start [m/s]')
     parser.add_argument('--rams', type=int, default=5, help='number of rams (default 5)')
-    parser.add_argument('--resistance', action='store_true',
-                        help='keep the open-water resistance of the scenario file')
+    add_resistance_argument(parser)
     parser.add_argument('--json', action='store_true', help='print one JSON object')
     parser.add_argument('--history', metavar='CSV', help='write the sampled time history')
     parser.add_argument('--bag', metavar='DIR', help='write a rosbag2 MCAP bag of the run')

@@ -60,3 +60,16 @@ def model_of(args):
 
 #: keys of the scenario file that configure the ROS node, not the physics
 NODE_SETTINGS = tuple(name for name in node_settings.NODE_SETTINGS if name != 'model')
+
+
+def add_resistance_argument(parser):
+    """``--resistance``: the batch commands drop the open-water resistance, as the paper does."""
+    parser.add_argument('--resistance', action='store_true',
+                        help='keep the open-water resistance of the scenario file')
+
+
+def add_pool_arguments(parser):
+    """``--jobs`` and ``--scheduler`` of the commands that run many rams (batch/runner.py)."""
+    parser.add_argument('--jobs', type=int, help='local worker processes (default 1)')
+    parser.add_argument('--scheduler', metavar='ADDRESS',
+                        help='run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786')

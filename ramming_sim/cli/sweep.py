@@ -20,7 +20,7 @@ from ..batch.table import monte_carlo_spread, table_paths, write_table
 from ..params import check_ram_thrust
 from .campaign import campaign_scenario
 from .outputs import add_overwrite_argument, new_file
-from .scenario_args import add_scenario_arguments
+from .scenario_args import add_pool_arguments, add_resistance_argument, add_scenario_arguments
 
 PROG = 'ramming-sim sweep'
 
@@ -32,11 +32,8 @@ def add_arguments(parser):
                         help='thrust [kN per m of breadth], range or list (default 40)')
     parser.add_argument('--initial-speed', type=float, help='speed at ram start [m/s]')
     parser.add_argument('--rams', type=int, default=5, help='rams per campaign (default 5)')
-    parser.add_argument('--resistance', action='store_true',
-                        help='keep the open-water resistance of the scenario file')
-    parser.add_argument('--jobs', type=int, help='local worker processes (default 1)')
-    parser.add_argument('--scheduler', metavar='ADDRESS',
-                        help='run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786')
+    add_resistance_argument(parser)
+    add_pool_arguments(parser)
     parser.add_argument('--vary', metavar='NAME=DIST:A,B', action='append', default=[],
                         help='Monte Carlo: NAME=normal:MEAN,SD or NAME=uniform:LO,HI '
                              '(repeatable; out-of-range draws are drawn again)')

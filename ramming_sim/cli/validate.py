@@ -30,7 +30,12 @@ from ..batch.validation import (
     trends,
 )
 from .campaign import campaign_scenario
-from .scenario_args import add_scenario_arguments, model_of
+from .scenario_args import (
+    add_pool_arguments,
+    add_resistance_argument,
+    add_scenario_arguments,
+    model_of,
+)
 
 PROG = 'ramming-sim validate'
 #: the CSV of ``--out``: one row per simulated ram
@@ -49,11 +54,8 @@ def add_arguments(parser):
     parser.add_argument('--bands', metavar='LOWS',
                         help='bands by their lower bound [m], e.g. 3.0,4.5 (default: the five '
                              'from 3.0 to 5.7 m; 1.8 adds the 1.8-3.0 band)')
-    parser.add_argument('--resistance', action='store_true',
-                        help='keep the open-water resistance of the scenario file')
-    parser.add_argument('--jobs', type=int, help='local worker processes (default 1)')
-    parser.add_argument('--scheduler', metavar='ADDRESS',
-                        help='run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786')
+    add_resistance_argument(parser)
+    add_pool_arguments(parser)
     parser.add_argument('--out', metavar='DIR',
                         help=f'write {JSON_FILE}, {CSV_FILE} and the PNG figures into DIR')
     parser.add_argument('--json', action='store_true', help='print the JSON document')
