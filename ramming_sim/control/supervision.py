@@ -41,7 +41,9 @@ class Watchdog:
         self.last = math.nan
 
     def feed(self, now):
-        self.last = now
+        """Note a message at ``now``; the silence it ends (s, NaN for the first)."""
+        silence, self.last = now - self.last, now
+        return silence
 
     def expired(self, now):
         return now - self.last > self.timeout     # False while last is NaN

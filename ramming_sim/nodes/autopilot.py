@@ -6,10 +6,13 @@ ship, N) and its phase on ``~/phase`` (std_msgs/String, transient local), and
 logs a one-line summary after each ram. The decisions are those of
 :class:`ramming_sim.control.autopilot.Autopilot`; see docs/operation.md.
 
-It commands 0 thrust and exits when done (code 0), on SIGINT/SIGTERM (code 0)
-and when odom has been silent for ``odom_timeout`` s of steady wall time
-after the first message (code 3). rclpy's signal handler is not installed, so
-the context is still alive to publish that last command.
+It commands 0 thrust and exits when done (code 0), on SIGINT/SIGTERM (code 0),
+when odom has been silent for ``odom_timeout`` s of steady wall time after the
+first message and when odom comes from a new sim (its simulated time went
+back) (both code 3). rclpy's signal handler is not installed, so the context is
+still alive to publish that last command. Once odom has been silent for
+``command_timeout`` s it publishes no thrust_cmd (one warning says why) until
+odom comes back: orders are not sent into the void of a dead sim.
 """
 
 import argparse
@@ -44,6 +47,8 @@ PARAMETERS = {
                      'm', -100.0, 100.0),
     'odom_timeout': (2.0, 'steady-clock silence of odom after which the node stops the ship '
                      'and exits', 's', 0.1, 3600.0),
+    'command_timeout': (1.0, 'steady-clock silence of odom after which no thrust_cmd is '
+                        'published until odom comes back', 's', 0.05, 3600.0),
     'command_period': (0.5, 'wall period at which the held thrust command is repeated', 's',
                        0.01, 60.0),
     'progress_period': (2.0, 'wall period of the progress log line', 's', 0.1, 3600.0),

@@ -13,6 +13,10 @@ from std_msgs.msg import Float64, String
 from ..control.autopilot import DONE, Autopilot, AutopilotSettings
 from ..control.samples import SamplePairer, odom_vx, rep103_pitch, stamp_ns
 from ..control.supervision import RateMeter, Watchdog
+
+# the core (numba) loads here, before any subscription, not in Autopilot.update at the first
+# sample: that import held the node 2-3 s with odom queueing, so it took the first samples late
+from ..core import ram  # noqa: F401
 from ..ros.topics import Qos
 from .autopilot import NODE_NAME, PARAMETERS
 
@@ -50,6 +54,10 @@ class AutopilotNode(Node):
             bow_offset=(values['bow_offset_x'], values['bow_offset_z'])))
         self.pairer = SamplePairer()
         self.watchdog = Watchdog(values['odom_timeout'])
+        self.command_watchdog = Watchdog(values['command_timeout'])
+        self.holding_back = False   # odom silent for command_timeout: no thrust_cmd
+        self.last_stamp = None      # ns, of the last odom
+        self.new_sim = None         # 'went back from ...' once odom came from a new sim
         self.meter = RateMeter()
         self.samples = 0
         self.first_time = math.nan   # s, stamp of the first paired sample
@@ -74,14 +82,34 @@ class AutopilotNode(Node):
     def link_lost(self, wall):
         return self.watchdog.expired(wall)
 
+    def silent(self, wall):
+        """Whether odom has been silent for command_timeout; the change is logged once."""
+        if not self.holding_back and self.command_watchdog.expired(wall):
+            self.holding_back = True
+            self.get_logger().warning(
+                f'odom silent for {self.values["command_timeout"]:g} s: no thrust_cmd until '
+                'it comes back (the sim keeps the last order, or drops it after its '
+                'thrust_cmd_timeout)')
+        return self.holding_back
+
     # --- samples ------------------------------------------------------------------------
     def _on_odom(self, msg):
-        self.watchdog.feed(time.monotonic())
+        now = time.monotonic()
+        silence = self.watchdog.feed(now)
+        self.command_watchdog.feed(now)
+        if self.holding_back:
+            self.holding_back = False
+            self.get_logger().info(f'odom back after {silence:.1f} s: commanding again')
+        stamp = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
+        if self.last_stamp is not None and stamp < self.last_stamp and self.new_sim is None:
+            self.new_sim = (f'simulated time went back from {self.last_stamp * 1e-9:.2f} s '
+                            f'to {stamp * 1e-9:.2f} s')
+        self.last_stamp = stamp
         q = msg.pose.pose.orientation
         pitch = rep103_pitch(q.x, q.y, q.z, q.w)
         v = msg.twist.twist.linear
-        self._take(self.pairer.odom(stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec),
-                                    msg.pose.pose.position.x, pitch, odom_vx(v.x, v.z, pitch)))
+        self._take(self.pairer.odom(stamp, msg.pose.pose.position.x, pitch,
+                                    odom_vx(v.x, v.z, pitch)))
 
     def _on_ice(self, msg):
         f = msg.wrench.force
@@ -89,7 +117,7 @@ class AutopilotNode(Node):
                                    f.x != 0.0 or f.y != 0.0 or f.z != 0.0))
 
     def _take(self, samples):
-        if self.stopped:
+        if self.stopped or self.new_sim:
             return
         for sample in samples:
             phase = self.pilot.phase
@@ -107,8 +135,15 @@ class AutopilotNode(Node):
 
     # --- outputs ------------------------------------------------------------------------
     def command(self, wall, force=False):
-        """Publish the pilot's thrust if it changed, or every command_period, or if forced."""
+        """Publish the pilot's thrust if it changed, or every command_period, or if forced.
+
+        Nothing but a forced command before the first sample (a restarted node
+        would order astern before it sees the ship) and while odom is
+        :meth:`silent`.
+        """
         thrust = self.pilot.thrust
+        if not force and (self.samples == 0 or self.silent(wall)):
+            return
         if (force or self.sent is None or self.sent[0] != thrust
                 or wall - self.sent[1] >= self.values['command_period']):
             self.thrust_pub.publish(Float64(data=thrust))
@@ -127,7 +162,10 @@ class AutopilotNode(Node):
             f'real-time factor {factor:.1f}')
 
     def stop_ship(self, executor, reason):
-        """Command 0 thrust until the sim reports 0 N applied on ``thrust`` (or a timeout)."""
+        """Command 0 thrust until the sim reports 0 N applied on ``thrust`` (or a timeout).
+
+        While odom is silent the 0 N goes out once, not repeated into the void.
+        """
         self.stopped = True
         self.pilot.thrust = 0.0
         applied = []
@@ -147,7 +185,12 @@ class AutopilotNode(Node):
 
 
 def run(node, stop):
-    """Spin until done, stopped or odom is lost; stop the ship; return the exit code."""
+    """Spin until done, stopped, odom is lost or a new sim; stop the ship; the exit code.
+
+    A new sim (after a kill: its time restarts, the ship at its start state)
+    is not a continuation of the cycle in progress, so the node stops it and
+    exits as on a lost link.
+    """
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     while True:
@@ -161,6 +204,10 @@ def run(node, stop):
         if node.link_lost(wall):
             node.get_logger().error(f'odom silent for {node.values["odom_timeout"]:g} s')
             node.stop_ship(executor, 'odom lost')
+            return EXIT_LINK_LOST
+        if node.new_sim:
+            node.get_logger().error(f'odom from a new sim: {node.new_sim}')
+            node.stop_ship(executor, 'new sim')
             return EXIT_LINK_LOST
         node.command(wall)
         node.progress(wall)

@@ -18,9 +18,11 @@ Messages are received serialized and written as they are. Log time is
 simulated time: the header stamp for stamped types (``/clock`` its own
 time); for the others, the simulated time when they were published
 (:mod:`ramming_sim.logs.publication_time`: the sim's ``odom`` is always
-subscribed as the time base, recorded or not). The scenario record (every
-parameter, hull geometry) comes from the parameter service of the node
-publishing ``odom``. SIGINT and SIGTERM finalise the bag (exit 0); a bad
+subscribed as the time base, recorded or not). The recorder outlives a
+killed sim: one warning line tells the gap in odom, and a new sim's stamps
+are logged after the old one's (:mod:`ramming_sim.logs.sim_epochs`). The
+scenario record (every parameter, hull geometry) comes from the parameter
+service of the node publishing ``odom``. SIGINT and SIGTERM finalise the bag (exit 0); a bad
 parameter, an existing bag or an output that cannot be created exits 2 with a
 one-line reason, and so does a failed write (a full disk): the line says how
 many messages the bag holds, readable as a cut bag.
@@ -32,6 +34,7 @@ import sys
 import time
 
 from ..logs.publication_time import PublicationTime
+from ..logs.sim_epochs import SimEpochs
 from .command_line import refuse, split_ros_args
 from .stoppable import run_stoppable
 
@@ -82,6 +85,7 @@ class RecorderNode:
         self._scenario_deadline = None  # set once a node publishes odom
         self._names = None
         self.times = PublicationTime()
+        self.epochs = SimEpochs()
         self.recorded = set(topics)
         for topic in topics:
             if topic in self.known:
@@ -106,8 +110,12 @@ class RecorderNode:
         source = info['source_timestamp']
         stamp = stamp_of(data) if stamped else None
         if topic == self.time_base:
+            stamp, gap = self.epochs.time_base(topic, stamp, source)
+            if gap is not None:
+                self.node.get_logger().warning(gap.line())
             released = self.times.time_base(source, stamp, wall)
         elif stamped:
+            stamp = self.epochs.log_time(topic, stamp, source)
             released = []
         else:
             released = self.times.unstamped(source, (topic, type_name, data), wall)
