@@ -41,7 +41,11 @@ from .stoppable import run_stoppable
 NODE_NAME = 'recorder'
 SPIN_TIMEOUT = 0.05         # s wall
 GRAPH_PERIOD = 0.5          # s wall, how often topics of unknown type are looked up
-SCENARIO_TIMEOUT = 10.0     # s wall from the first odom publisher to its answer
+SCENARIO_TIMEOUT = 60.0     # s wall from the first odom publisher to its answer
+#: s wall: a request sent while the service's reply writer has not yet matched this
+#: client's reader gets no answer (a start-up race of ROS 2 services; a CI demo lost its
+#: scenario record to it), so an unanswered request is sent again after this long
+SCENARIO_RETRY = 2.0
 DRAIN_TIME = 0.3            # s wall, spent on queued messages after the stop signal
 TIME_BASE = '/odom'
 AUTOPILOT_TOPICS = (('/thrust_cmd', 'std_msgs/msg/Float64', False),
@@ -83,6 +87,7 @@ class RecorderNode:
         self._client = None
         self._scenario_future = None
         self._scenario_deadline = None  # set once a node publishes odom
+        self._requested_at = 0.0        # s wall, when the pending request was sent
         self._names = None
         self.times = PublicationTime()
         self.epochs = SimEpochs()
@@ -156,6 +161,10 @@ class RecorderNode:
             self._request_scenario()
         elif self._scenario_future.done():
             self._write_scenario(self._scenario_future.result())
+        elif time.monotonic() - self._requested_at > SCENARIO_RETRY:
+            self._scenario_future.cancel()
+            self._scenario_future = None
+            self._request_scenario()
         if (not self.scenario_done and self._scenario_deadline is not None
                 and time.monotonic() > self._scenario_deadline):
             self.node.get_logger().warning('the sim did not answer for its parameters: the '
@@ -180,6 +189,7 @@ class RecorderNode:
             self._names = names()
             self._scenario_future = self._client.call_async(
                 GetParameters.Request(names=self._names))
+            self._requested_at = time.monotonic()
 
     def _write_scenario(self, response):
         from rclpy.parameter import parameter_value_to_python
