@@ -42,20 +42,22 @@ def flank_load(m, u, breadth, z_hull, z_top, z_bottom, vx, vz):
     ``z_bottom``: the ice; (vx, vz) the hull's velocity there. Returns
     (fx, fz, gx, gz, z_centre, bottom breadth, contact area): crushing and
     friction force, the height where they act, the breadth of the flat bottom
-    and the sides' area in contact (m^2).
+    and the sides' area in contact (m^2). Sides that do not press carry
+    nothing, and the whole section counts as bottom (the waterline reading).
     """
     wet = z_top - max(z_hull, z_bottom)
     if wet <= 0.0 or breadth <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
+    slope = waterline_slope(u, m.breadth, m.entrance_length)
+    half = 0.5 * slope
+    norm = math.sqrt(1.0 + half * half)
+    sin_a, cos_a = half / norm, 1.0 / norm
+    if vx * sin_a * m.flare_cos - vz * m.flare_sin <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
     height = wet
     if m.flare_tan > 0.0:
         height = min(wet, 0.5 * breadth / m.flare_tan)
     bottom = breadth - 2.0 * height * m.flare_tan
-    slope = waterline_slope(u, m.breadth, m.entrance_length)
-    half = 0.5 * slope
-    sin_a, cos_a = half / math.sqrt(1.0 + half * half), 1.0 / math.sqrt(1.0 + half * half)
-    if vx * sin_a * m.flare_cos - vz * m.flare_sin <= 0.0:
-        return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
     s, sigma = m.column_spacing, m.compressive_strength
     fx = -sigma * s * slope * height
     fz = sigma * s * 2.0 * height * m.flare_tan

@@ -45,6 +45,10 @@ def line_capacity(flexural_strength, thickness, characteristic):
                                                  * characteristic)
 
 
+#: b0 / l_c of :func:`spread_width`: P / (Q_f l_c) = 0.518 * 6 sqrt(2) EDGE_MOMENT
+SPREAD_RATIO = bearing_force(1.0, 1.0) / line_capacity(1.0, 1.0, 1.0)
+
+
 def spread_width(thickness, youngs_modulus, water_density, gravity):
     """b0 (m) of the capacity P (1 + b / b0) of a plate edge loaded over a width b.
 
@@ -54,13 +58,8 @@ def spread_width(thickness, youngs_modulus, water_density, gravity):
     both, P + Q_f b, has b0 = P / Q_f = 0.518 * 6 sqrt(2) EDGE_MOMENT l_c =
     1.417 l_c, independent of sigma_f and h (docs/model.md, "Bending failure").
     """
-    lc = characteristic_length(thickness, youngs_modulus, water_density, gravity)
-    return bearing_force(1.0, 1.0) / line_capacity(1.0, 1.0, lc)
-
-
-#: C_f of Su, Riska and Moan (2010): a wedge of opening angle theta breaks under a vertical
-#: force C_f (theta / pi)^2 sigma_f h^2, C_f fitted to Lindqvist's (1989) tests
-WEDGE_COEFFICIENT = 3.1
+    return SPREAD_RATIO * characteristic_length(thickness, youngs_modulus, water_density,
+                                                gravity)
 
 
 def edge_capacity(ice, water):
@@ -68,9 +67,10 @@ def edge_capacity(ice, water):
 
     ``ice.edge_capacity_coefficient`` 0: Kashteljan's P (Eq. 4) spread by
     P (1 + b / b0) (:func:`spread_width`), the paper's plate. Above 0: the
-    wedge-failure law of Su et al. (2010), C_f (theta / pi)^2 sigma_f h^2,
-    for the straight edge of the plate (theta = pi) that a bow loads along
-    its whole contact: C_f sigma_f h^2 whatever the width (b0 infinite).
+    wedge-failure law of Su et al. (2010), C_f (theta / pi)^2 sigma_f h^2
+    (C_f = 3.1 fitted to Lindqvist's 1989 tests), for the straight edge of
+    the plate (theta = pi) that a bow loads along its whole contact:
+    C_f sigma_f h^2 whatever the width (b0 infinite).
     """
     if ice.edge_capacity_coefficient > 0.0:
         return ice.edge_capacity_coefficient * ice.flexural_strength * ice.thickness ** 2, math.inf
@@ -78,8 +78,6 @@ def edge_capacity(ice, water):
             spread_width(ice.thickness, ice.youngs_modulus, water.density, water.gravity))
 
 
-#: b0 / l_c of :func:`spread_width`: 0.518 * 6 sqrt(2) EDGE_MOMENT
-SPREAD_RATIO = 0.518 * 6.0 * math.sqrt(2.0) * EDGE_MOMENT
 #: l_c / breaking length (Eq. 5)
 CHARACTERISTIC_PER_BREAKING = 4.0 / (math.pi * math.sqrt(2.0))
 
@@ -118,8 +116,9 @@ def edge_response_time(breaking, thickness, ice_density, water_density, gravity)
 def bearing_capacity(bearing, spread, width, normal_speed=0.0, rate=0.0):
     """Capacity (N) of the plate edge under a load spread over ``width`` (m).
 
-    ``bearing`` is Kashteljan's P (Eq. 4), ``spread`` the b0 of
-    :func:`spread_width`; a rate effect 1 + rate |v_n|^0.4 (v_n in m/s, the
+    ``bearing`` and ``spread`` are the plate row's pair of :func:`edge_capacity`
+    (Kashteljan's P and the b0 of :func:`spread_width`, or the wedge law's
+    capacity and an infinite b0); a rate effect 1 + rate |v_n|^0.4 (v_n in m/s, the
     normal speed of the hull into the ice) as in the Aalto level-ice code.
     """
     return bearing * (1.0 + width / spread) * (1.0 + rate * abs(normal_speed) ** 0.4)

@@ -55,7 +55,7 @@ class BreakEvent:
 
     time: float             # s
     load: float             # N, whole-ship vertical force between the plate and the ship
-    capacity: float         # N, P = 0.518 sigma_f h^2 spread over the contact width
+    capacity: float         # N, the plate edge's capacity for that contact (bearing_capacity)
     contact_width: float    # m, waterline breadth of the bow at the contact
     crack_x: float          # m, new edge
     floe_length: float      # m, breaking length
@@ -102,8 +102,6 @@ class Simulator:
         self.scenario = scenario
         self.model, self.hull = build_model(scenario)
         self.profile = profile
-        self._ice = scenario.ice
-        self._variation = None
         self._vary(scenario.ice)
         self.data = new_data(scenario, self.model)
         self._lay_plate()

@@ -107,8 +107,9 @@ def _failure(m, out, plate):
     """Stage 5: bending failure when the plate's load reaches its capacity (Eq. 4, spread).
 
     The load is the vertical force the ship feels from the plate, whole
-    (``OUT_PLATE_LOAD``); the capacity (``OUT_CAPACITY``) is Kashteljan's
-    P = 0.518 sigma_f h^2 spread over the waterline breadth at the contact,
+    (``OUT_PLATE_LOAD``); the capacity (``OUT_CAPACITY``) is the plate
+    edge's (Kashteljan's P = 0.518 sigma_f h^2 spread over the waterline
+    breadth at the contact, or the wedge law), times the rate factor:
     :func:`~ramming_sim.core.ice.bearing_capacity`.
     """
     load = out[OUT_PLATE_LOAD]
@@ -183,10 +184,11 @@ def run_steps(m, d, thrust, n_steps, mean):
         if _unstable(d.q, d.v, d.alive):
             mean /= k + 1
             return k + 1, UNSTABLE
-        if d.n_events[0] == MAX_EVENTS or (broke and m.stop_at_break > 0.0):
+        stop_here = broke and m.stop_at_break > 0.0
+        if stop_here or d.n_events[0] == MAX_EVENTS:
             mean /= k + 1
             retire_far_floes(m, d)
-            return k + 1, BROKE if broke and m.stop_at_break > 0.0 else EVENTS_FULL
+            return k + 1, BROKE if stop_here else EVENTS_FULL
     mean /= max(n_steps, 1)
     retire_far_floes(m, d)
     return n_steps, DONE

@@ -39,15 +39,17 @@ def read_thickness_profile(path, flag='--thickness-profile'):
 def _read(path):
     try:
         with open(path, newline='', encoding='utf-8') as stream:
-            table = [row for row in csv.reader(stream) if row]
+            rows = (row for row in csv.reader(stream) if row)
+            header = tuple(c.strip() for c in next(rows, ()))
+            monitoring = header[:len(COLUMNS)] == COLUMNS
+            body = [] if monitoring else list(rows)    # the monitoring reader reads its own
     except (OSError, UnicodeDecodeError) as error:
         raise ProfileFormatError(f'{path}: cannot read: {error}') from None
-    header = tuple(c.strip() for c in table[0]) if table else ()
-    if header[:len(COLUMNS)] == COLUMNS:
+    if monitoring:
         x, h = _monitoring_profile(path)
     elif header[:2] == PROFILE_COLUMNS:
         try:
-            x, h = np.array([[float(r[0]), float(r[1])] for r in table[1:]]).reshape(-1, 2).T
+            x, h = np.array([[float(r[0]), float(r[1])] for r in body]).reshape(-1, 2).T
         except (ValueError, IndexError):
             raise ProfileFormatError(f'{path}: every row needs two numbers, '
                                      f'{", ".join(PROFILE_COLUMNS)}') from None
