@@ -17,7 +17,7 @@ from numba import njit
 import numpy as np
 
 from .flank import flank_load
-from .geometry import box_distance, cross, point_velocity
+from .geometry import box_distance, boxes_apart, cross, point_velocity
 from .ice import waterline_breadth
 from .model import (
     OUT_CONTACT_M,
@@ -42,6 +42,9 @@ from .model import (
 
 #: a circle deeper than this inside the hull is taken as not touching its lower surface (m)
 HULL_DEPTH_LIMIT = 3.0
+#: margin of the floe pairs' box test beyond the circle radius (m): rounding in the
+#: circle test can never find a contact that the box test has ruled out
+BOX_TEST_MARGIN = 1e-6
 
 
 @njit(cache=True, inline='always')
@@ -221,17 +224,23 @@ def hull_normals(world_hull, normals):
 
 
 @njit(cache=True, inline='always')
+def _hull_segment(world_hull, x):
+    """Index of the segment of the hull's lower boundary over ``x`` (the last one beyond it)."""
+    j = 0
+    while j < world_hull.shape[0] - 2 and world_hull[j + 1, 0] < x:
+        j += 1
+    return j
+
+
+@njit(cache=True, inline='always')
 def hull_distance(cx, cz, world_hull, normals):
     """Signed distance of a point below the hull's lower boundary, and the outward normal.
 
     ``normals`` are those of :func:`hull_normals`.
     """
-    n = world_hull.shape[0]
-    if cx < world_hull[0, 0] or cx > world_hull[n - 1, 0]:
+    if cx < world_hull[0, 0] or cx > world_hull[world_hull.shape[0] - 1, 0]:
         return 1e9, 0.0, 0.0
-    j = 0
-    while j < n - 2 and world_hull[j + 1, 0] < cx:
-        j += 1
+    j = _hull_segment(world_hull, cx)
     nx, nz = normals[j, 0], normals[j, 1]
     return (cx - world_hull[j, 0]) * nx + (cz - world_hull[j, 1]) * nz, nx, nz
 
@@ -282,22 +291,118 @@ def _accumulate(acc, depth, wx, wz, nx, nz):
 
 
 @njit(cache=True, inline='always')
-def _floe_circle(q, circles, i, c, s):
-    """World position of circle ``i`` of a floe at ``q`` (cos ``c``, sin ``s`` of its angle)."""
-    lx, lz = circles[i, 0], circles[i, 1]
-    return q[0] + c * lx - s * lz, q[1] + s * lx + c * lz
+def _floe_circle(q, circles, a, i, c, s):
+    """World position of circle ``i`` of floe ``a`` (cos ``c``, sin ``s`` of its angle)."""
+    lx, lz = circles[a, i, 0], circles[a, i, 1]
+    return q[a, 0] + c * lx - s * lz, q[a, 1] + s * lx + c * lz
+
+
+@njit(cache=True, inline='always')
+def _outline(q, size, a, corners):
+    """World corners of floe ``a``'s outline (4, 2), which holds every circle centre."""
+    c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
+    hx, hz = 0.5 * size[a, 0], 0.5 * size[a, 1]
+    for k in range(4):
+        lx = hx if k == 1 or k == 2 else -hx
+        lz = hz if k >= 2 else -hz
+        corners[k, 0] = q[a, 0] + c * lx - s * lz
+        corners[k, 1] = q[a, 1] + s * lx + c * lz
+
+
+@njit(cache=True, inline='always')
+def _clear_of_hull(corners, r, world_hull, normals):
+    """True when no circle of radius ``r`` within ``corners`` can touch the hull's lower boundary.
+
+    A circle touches where its distance below the segment over it
+    (:func:`hull_distance`) is under ``r`` and over -HULL_DEPTH_LIMIT. The
+    distance is linear in the centre, so over the outline it lies between its
+    values at the corners: for every segment the outline spans, either all of
+    it is farther than ``r`` below, or all of it deeper than the limit.
+    """
+    x0 = min(min(corners[0, 0], corners[1, 0]), min(corners[2, 0], corners[3, 0]))
+    x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
+    for j in range(_hull_segment(world_hull, x0), _hull_segment(world_hull, x1) + 1):
+        low, high = np.inf, -np.inf
+        for k in range(4):
+            dist = ((corners[k, 0] - world_hull[j, 0]) * normals[j, 0]
+                    + (corners[k, 1] - world_hull[j, 1]) * normals[j, 1])
+            low, high = min(low, dist), max(high, dist)
+        if low < r + BOX_TEST_MARGIN and high > -HULL_DEPTH_LIMIT - BOX_TEST_MARGIN:
+            return False
+    return True
+
+
+@njit(cache=True, inline='always')
+def _against_hull(q, circles, a, n, r, corners, world_hull, normals, acc):
+    """Circles of floe ``a`` touching the hull's lower boundary, into ``acc``.
+
+    When the whole outline (``corners``) lies under one segment, as under the
+    flat keel, every circle takes that segment's distance
+    (:func:`hull_distance`) without a search.
+    """
+    c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
+    x0 = min(min(corners[0, 0], corners[1, 0]), min(corners[2, 0], corners[3, 0]))
+    x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
+    j = _hull_segment(world_hull, x0 - BOX_TEST_MARGIN)
+    one_segment = (x0 - BOX_TEST_MARGIN > world_hull[0, 0]
+                   and x1 + BOX_TEST_MARGIN < world_hull[world_hull.shape[0] - 1, 0]
+                   and _hull_segment(world_hull, x1 + BOX_TEST_MARGIN) == j)
+    ax, az, nx, nz = world_hull[j, 0], world_hull[j, 1], normals[j, 0], normals[j, 1]
+    for i in range(n):
+        wx, wz = _floe_circle(q, circles, a, i, c, s)
+        if one_segment:
+            dist = (wx - ax) * nx + (wz - az) * nz
+        else:
+            dist, nx, nz = hull_distance(wx, wz, world_hull, normals)
+        depth = r - dist
+        if depth > 0.0 and dist > -HULL_DEPTH_LIMIT:
+            _accumulate(acc, depth, wx, wz, nx, nz)
+
+
+@njit(cache=True, inline='always')
+def _against_plate(m, q, circles, a, n, r, columns, edge, top, bottom, acc):
+    """Circles of floe ``a`` touching the plate, into ``acc``.
+
+    No column top is above the plate's ``top``, so a circle farther than
+    ``r`` ahead of the edge, above the top or below the bottom cannot touch
+    (:func:`plate_distance`) and needs no column looked up.
+    """
+    c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
+    for i in range(n):
+        wx, wz = _floe_circle(q, circles, a, i, c, s)
+        if (wx < edge - r - BOX_TEST_MARGIN or wz > top + r + BOX_TEST_MARGIN
+                or wz < bottom - r - BOX_TEST_MARGIN):
+            continue
+        column = int((wx - edge) / m.column_spacing)
+        top_here = columns[column] if 0 <= column < columns.shape[0] else top
+        dist, nx, nz = plate_distance(wx, wz, edge, top_here, bottom)
+        depth = r - dist
+        if depth > 0.0:
+            _accumulate(acc, depth, wx, wz, nx, nz)
 
 
 @njit(cache=True, inline='always')
 def _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, sign, acc):
-    """Circles of floe ``a`` inside floe ``b``; normals out of ``b`` times ``sign``."""
+    """Circles of floe ``a`` inside floe ``b``; normals out of ``b`` times ``sign``.
+
+    A circle can reach into ``b`` only with its centre in ``b``'s box grown
+    by the radius; in ``a``'s own frame that box lies within a rectangle
+    around ``b``'s centre (``reach_x``, ``reach_z``), and a circle outside it
+    is passed over before it is put in world coordinates.
+    """
     ca, sa = np.cos(q[a, 2]), np.sin(q[a, 2])
     cb, sb = np.cos(q[b, 2]), np.sin(q[b, 2])
     hx, hz = 0.5 * size[b, 0], 0.5 * size[b, 1]
     r = circle_radius[a]
-    qa, circles_a = q[a], circles[a]
+    dx, dz = q[b, 0] - q[a, 0], q[b, 1] - q[a, 1]
+    bx, bz = ca * dx + sa * dz, -sa * dx + ca * dz
+    cr, sr = abs(ca * cb + sa * sb), abs(ca * sb - sa * cb)
+    reach_x = (hx + r) * cr + (hz + r) * sr + BOX_TEST_MARGIN
+    reach_z = (hx + r) * sr + (hz + r) * cr + BOX_TEST_MARGIN
     for i in range(n_circles[a]):
-        wx, wz = _floe_circle(qa, circles_a, i, ca, sa)
+        if abs(circles[a, i, 0] - bx) > reach_x or abs(circles[a, i, 1] - bz) > reach_z:
+            continue
+        wx, wz = _floe_circle(q, circles, a, i, ca, sa)
         dx, dz = wx - q[b, 0], wz - q[b, 1]
         lx, lz = cb * dx + sb * dz, -sb * dx + cb * dz
         dist, nlx, nlz = box_distance(lx, lz, hx, hz)
@@ -305,6 +410,23 @@ def _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, sign
         if depth > 0.0:
             nx, nz = cb * nlx - sb * nlz, sb * nlx + cb * nlz
             _accumulate(acc, depth, wx, wz, nx * sign, nz * sign)
+
+
+@njit(cache=True, inline='always')
+def _floes_apart(q, size, circle_radius, a, b):
+    """True when no circle of floe ``a`` or ``b`` can reach into the other (a box test).
+
+    Each floe's circles lie within its outline, and a circle touches the
+    other floe only with its centre within that floe's box grown by the
+    circle radius (:func:`~ramming_sim.core.geometry.box_distance`); so when
+    the two outlines, each grown by the larger radius, are apart, every
+    circle test of the pair would find nothing.
+    """
+    grow = max(circle_radius[a], circle_radius[b]) + BOX_TEST_MARGIN
+    return boxes_apart(q[a, 0], q[a, 1], np.cos(q[a, 2]), np.sin(q[a, 2]),
+                       0.5 * size[a, 0] + grow, 0.5 * size[a, 1] + grow, q[b, 0], q[b, 1],
+                       np.cos(q[b, 2]), np.sin(q[b, 2]), 0.5 * size[b, 0] + grow,
+                       0.5 * size[b, 1] + grow)
 
 
 @njit(cache=True, inline='always')
@@ -317,10 +439,14 @@ def _reach(size, a):
 def detect_floe_contacts(m, d, world_hull):
     """Circle contacts of every live floe with the ship, the plate and other floes.
 
-    They are appended to ``d.contacts``; the caller empties it first. Only
-    floes that reach into the hull's bounding box are tested against the
-    hull. The arrays of ``d`` are taken out once: handing ``d`` itself on
-    costs the compiled code a reference count per array.
+    They are appended to ``d.contacts``; the caller empties it first. The
+    circle tests of a floe against the hull, the plate or another floe run only when a test
+    on the outlines (:func:`_clear_of_hull`, the plate's bounds,
+    :func:`_floes_apart`) leaves a contact possible: outlines hold every
+    circle centre, so these tests never drop a contact the circles would
+    find, and the contacts are those of testing every circle. The arrays of
+    ``d`` are taken out once: handing ``d`` itself on costs the compiled
+    code a reference count per array.
     """
     q, size, alive, columns = d.q, d.size, d.alive, d.columns
     edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
@@ -328,50 +454,32 @@ def detect_floe_contacts(m, d, world_hull):
     contacts, n_contacts = d.contacts, d.n_contacts
     normals = np.empty((world_hull.shape[0] - 1, 2))
     hull_normals(world_hull, normals)
-    hull_x0 = hull_z0 = np.inf
-    hull_x1 = hull_z1 = -np.inf
-    for i in range(world_hull.shape[0]):
-        hull_x0 = min(hull_x0, world_hull[i, 0])
-        hull_x1 = max(hull_x1, world_hull[i, 0])
-        hull_z0 = min(hull_z0, world_hull[i, 1])
-        hull_z1 = max(hull_z1, world_hull[i, 1])
     n = q.shape[0]
+    corners = np.empty((4, 2))
     acc = np.zeros(6)
     for a in range(1, n):
         if not alive[a]:
             continue
         reach = _reach(size, a)
         xa, za = q[a, 0], q[a, 1]
-        ca, sa = np.cos(q[a, 2]), np.sin(q[a, 2])
         r = circle_radius[a]
-        qa, circles_a = q[a], circles[a]
-        if (xa + reach > hull_x0 and xa - reach < hull_x1
-                and za + reach > hull_z0 and za - reach < hull_z1):
+        _outline(q, size, a, corners)
+        if not _clear_of_hull(corners, r, world_hull, normals):
             acc[:] = 0.0
-            for i in range(n_circles[a]):
-                wx, wz = _floe_circle(qa, circles_a, i, ca, sa)
-                dist, nx, nz = hull_distance(wx, wz, world_hull, normals)
-                depth = r - dist
-                if depth > 0.0 and dist > -HULL_DEPTH_LIMIT:
-                    _accumulate(acc, depth, wx, wz, nx, nz)
+            _against_hull(q, circles, a, n_circles[a], r, corners, world_hull, normals, acc)
             _add_contact(contacts, n_contacts, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
         if xa + reach > edge and za - reach < top:
             acc[:] = 0.0
-            for i in range(n_circles[a]):
-                wx, wz = _floe_circle(qa, circles_a, i, ca, sa)
-                column = int((wx - edge) / m.column_spacing)
-                top_here = columns[column] if 0 <= column < columns.shape[0] else top
-                dist, nx, nz = plate_distance(wx, wz, edge, top_here, bottom)
-                depth = r - dist
-                if depth > 0.0:
-                    _accumulate(acc, depth, wx, wz, nx, nz)
+            _against_plate(m, q, circles, a, n_circles[a], r, columns, edge, top, bottom, acc)
             _add_contact(contacts, n_contacts, a, PLATE, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
         for b in range(a + 1, n):
             if not alive[b]:
                 continue
             if np.hypot(q[b, 0] - xa, q[b, 1] - za) > reach + _reach(size, b):
+                continue
+            if _floes_apart(q, size, circle_radius, a, b):
                 continue
             acc[:] = 0.0
             _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, 1.0, acc)

@@ -89,3 +89,33 @@ def box_distance(lx, lz, hx, hz):
     if dx > dz:
         return dx, (1.0 if lx >= 0.0 else -1.0), 0.0
     return dz, 0.0, (1.0 if lz >= 0.0 else -1.0)
+
+
+@njit(cache=True, inline='always')
+def _box_reach(ux, uz, c, s, hx, hz):
+    """Half-width of a box (half sides hx, hz, axes at cos ``c``, sin ``s``) along (ux, uz)."""
+    return hx * abs(c * ux + s * uz) + hz * abs(c * uz - s * ux)
+
+
+@njit(cache=True, inline='always')
+def boxes_apart(x1, z1, c1, s1, hx1, hz1, x2, z2, c2, s2, hx2, hz2):
+    """True when two rotated boxes are separated along one of their four axes.
+
+    The separating-axis test of two rectangles: centres (x, z), axes at
+    angles with cosine ``c`` and sine ``s``, half sides (hx, hz). False
+    means they may overlap.
+    """
+    dx, dz = x2 - x1, z2 - z1
+    for k in range(4):
+        if k == 0:
+            ux, uz = c1, s1
+        elif k == 1:
+            ux, uz = -s1, c1
+        elif k == 2:
+            ux, uz = c2, s2
+        else:
+            ux, uz = -s2, c2
+        if abs(dx * ux + dz * uz) > (_box_reach(ux, uz, c1, s1, hx1, hz1)
+                                     + _box_reach(ux, uz, c2, s2, hx2, hz2)):
+            return True
+    return False
