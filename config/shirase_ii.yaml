@@ -2,8 +2,9 @@
 # Read by the sim node (--ros-args --params-file) and by `ramming-sim campaign`.
 # Units are SI unless a name says otherwise; see docs/model.md for each choice.
 # The modelling choices (ship.contact_width, ship.flank_crushing, ice.capacity_rate,
-# ice.edge_capacity_coefficient, ice.plate_flexure) come from the model preset
-# (`model:` below the node, or `--model`: paper, the default, or extended) unless set here.
+# ice.edge_capacity_coefficient, ice.plate_flexure, and the resolution of the plate's
+# crushing, sim.ice_column_spacing) come from the model preset (`model:` below the node,
+# or `--model`: paper, the default, or extended) unless set here.
 /**/ramming_sim:
   ros__parameters:
     ship:
@@ -46,7 +47,6 @@
       ram_end_speed: 0.05          # m/s astern
       ram_end_duration: 1.0        # s
       ram_stuck_duration: 10.0     # s standing still (pinned by thrust) also ends a ram
-      ice_column_spacing: 0.05     # m
       contact_tolerance: 0.01      # m
       floe_circle_spacing: 0.5     # m
       plate_window: 60.0           # m
