@@ -26,10 +26,14 @@ RECORDING_QOS = Qos(depth=10000)
 BIN = Path(sys.executable).parent
 
 
-def start_node(name, args, env, log_path):
-    """Start venv executable ``name`` with ``args``; stdout and stderr go to ``log_path``."""
+def start_node(name, args, env, log_path, stdin=None):
+    """Start venv executable ``name`` with ``args``; stdout and stderr go to ``log_path``.
+
+    ``stdin=subprocess.PIPE`` keeps a node that reads its standard input (the
+    telegraph) from seeing the end of it.
+    """
     log = open(log_path, 'w')
-    return subprocess.Popen([str(BIN / name), *args], env=env, stdout=log,
+    return subprocess.Popen([str(BIN / name), *args], env=env, stdin=stdin, stdout=log,
                             stderr=subprocess.STDOUT, text=True)
 
 

@@ -5,7 +5,6 @@ import time
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import Float64, String
@@ -17,6 +16,9 @@ from ..control.supervision import RateMeter, Watchdog
 # the core (numba) loads here, before any subscription, not in Autopilot.update at the first
 # sample: that import held the node 2-3 s with odom queueing, so it took the first samples late
 from ..core import ram  # noqa: F401
+from ..node_settings import Setting
+from ..params import Limit
+from ..ros.node_params import CheckedParameters, declare_settings
 from ..ros.topics import Qos
 from .autopilot import NODE_NAME, PARAMETERS
 
@@ -29,22 +31,17 @@ STOP_CONFIRM_TIMEOUT = 1.0
 SPIN_TIMEOUT = 0.05     # s wall
 
 
-def _descriptor(name, default, description, unit, low, high):
-    text = f'{description} [{unit}], range [{low:g}, {high:g}]'
-    if isinstance(default, int):
-        return ParameterDescriptor(name=name, description=text, integer_range=[
-            IntegerRange(from_value=low, to_value=high, step=1)])
-    return ParameterDescriptor(name=name, description=text, floating_point_range=[
-        FloatingPointRange(from_value=low, to_value=high, step=0.0)])
+#: the parameters as settings (read at start-up; checked by ramming_sim.ros.node_params)
+SETTINGS = {name: Setting(default, Limit(low, high, unit, description, low_open=False))
+            for name, (default, description, unit, low, high) in PARAMETERS.items()}
 
 
-class AutopilotNode(Node):
+class AutopilotNode(CheckedParameters, Node):
     """Adapter between the sim's topics and an :class:`Autopilot`."""
 
     def __init__(self):
-        super().__init__(NODE_NAME)
-        values = {name: self.declare_parameter(name, spec[0], _descriptor(name, *spec)).value
-                  for name, spec in PARAMETERS.items()}
+        super().__init__(NODE_NAME, automatically_declare_parameters_from_overrides=True)
+        values = declare_settings(self, SETTINGS, read_only=True)
         self.values = values
         self.pilot = Autopilot(AutopilotSettings(
             ahead_thrust=values['ahead_thrust'], astern_thrust=values['astern_thrust'],

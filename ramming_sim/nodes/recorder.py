@@ -7,8 +7,10 @@ Run as ``recorder --ros-args -p output:=run``: writes ``run/run_0.mcap`` and
 
 - ``output`` (string): bag directory; ``overwrite`` (bool, false);
 - ``topics`` (string array): topics to record; default the sim's topic table,
-  ``/thrust_cmd`` and ``/autopilot/phase``. Types of other names are taken
-  from the graph when they appear;
+  ``thrust_cmd`` and ``autopilot/phase``, resolved in the recorder's namespace
+  (``-r __ns:=/ship_a``: ``/ship_a/odom``, ...; ``/clock`` stays absolute), as
+  are relative names given. Types of other names are taken from the graph when
+  they appear;
 - ``queue_depth`` (int, 10000): subscription depth, 100 s of the 100 Hz topics, so
   nothing is dropped while the recorder is starved of CPU (1000 lost 16 messages
   in a demo at real-time factor 3 on a loaded machine);
@@ -46,21 +48,34 @@ SCENARIO_TIMEOUT = 60.0     # s wall from the first odom publisher to its answer
 #: client's reader gets no answer (a start-up race of ROS 2 services; a CI demo lost its
 #: scenario record to it), so an unanswered request is sent again after this long
 SCENARIO_RETRY = 2.0
-DRAIN_TIME = 0.3            # s wall, spent on queued messages after the stop signal
+#: after the stop signal, messages are taken until every topic has either delivered one
+#: published after the signal (its writer is past it: DDS delivers a reliable writer's
+#: messages in order, so all before it are in) or been quiet for DRAIN_QUIET s wall; at
+#: most DRAIN_LIMIT s wall (a sim publishing faster than the bag is written never lets up)
+DRAIN_QUIET = 0.5
+DRAIN_LIMIT = 10.0
+#: messages of one topic taken per executor callback (RecorderNode._burst)
+BURST = 100
 TIME_BASE = '/odom'
-AUTOPILOT_TOPICS = (('/thrust_cmd', 'std_msgs/msg/Float64', False),
-                    ('/autopilot/phase', 'std_msgs/msg/String', True))   # transient local
+#: relative, as the autopilot names them: resolved in the recorder's namespace
+AUTOPILOT_TOPICS = (('thrust_cmd', 'std_msgs/msg/Float64', False),
+                    ('autopilot/phase', 'std_msgs/msg/String', True))   # transient local
 _STAMP_FIRST = ('std_msgs/Header', 'builtin_interfaces/Time')
 
 
-def known_topics():
-    """{absolute name: (type name, transient local)} of the sim's and autopilot's topics."""
+def known_topics(namespace='/'):
+    """{absolute name: (type name, transient local)} of the sim's and autopilot's topics.
+
+    Relative names are resolved in ``namespace`` (the recorder's, so a recorder run
+    with ``-r __ns:=/ship_a`` records ``/ship_a/odom``); ``/clock`` stays absolute.
+    """
     from ..logs.offline import absolute
     from ..logs.schemas import type_name_of
     from ..ros.topics import topic_table
-    known = {absolute(t.name): (type_name_of(t.type), t.qos.transient_local)
+    known = {absolute(t.name, namespace): (type_name_of(t.type), t.qos.transient_local)
              for t in topic_table()}
-    known.update({name: (type_name, latched) for name, type_name, latched in AUTOPILOT_TOPICS})
+    known.update({absolute(name, namespace): (type_name, latched)
+                  for name, type_name, latched in AUTOPILOT_TOPICS})
     return known
 
 
@@ -78,11 +93,13 @@ class RecorderNode:
         from ..logs.schemas import first_field_type
         self.node, self.writer, self.depth = node, writer, depth
         self._first_field = first_field_type
-        self.known = known_topics()
+        self.known = known_topics(node.get_namespace())
         self.pending = [t for t in topics if t not in self.known]
         self.subscriptions = {}
         self.registered = set()     # topics with a channel in the bag
-        self.count = 0
+        self.count = 0              # messages written
+        self.last_source = {}       # topic: source timestamp (ns, wall) of its last message
+        self.last_taken = {}        # topic: when its last message was taken (s, monotonic)
         self.scenario_done = False
         self._client = None
         self._scenario_future = None
@@ -96,7 +113,8 @@ class RecorderNode:
             if topic in self.known:
                 self._subscribe(topic, *self.known[topic])
         # the time base of unstamped messages: the sim's odom, recorded or not
-        self.time_base = next((t for t in topics if t.endswith(TIME_BASE)), TIME_BASE)
+        self.time_base = next((t for t in topics if t.endswith(TIME_BASE)),
+                              node.resolve_topic_name(TIME_BASE[1:], only_expand=True))
         if self.time_base not in self.subscriptions and self.time_base in self.known:
             self._subscribe(self.time_base, *self.known[self.time_base])
 
@@ -105,14 +123,32 @@ class RecorderNode:
         from ..ros.topics import Qos
         qos = Qos(transient_local=latched, depth=self.depth).profile()
         stamped = self._first_field(type_name) in _STAMP_FIRST
-        self.subscriptions[topic] = self.node.create_subscription(
+        subscription = self.subscriptions[topic] = self.node.create_subscription(
             message_class(type_name), topic,
-            lambda data, info: self._received(topic, type_name, stamped, data, info), qos,
-            raw=True)
+            lambda data, info: self._burst(subscription, topic, type_name, stamped, data, info),
+            qos, raw=True)
+
+    def _burst(self, subscription, topic, type_name, stamped, data, info):
+        """The executor's message, then up to BURST - 1 more taken from the same queue.
+
+        The executor's wait set and task per message cost twice what writing does: taken
+        in bursts, the recorder keeps up with the sim at real-time factor 0 (issue 14,
+        ``bench/bench_dds_soak.py``). One at a time it fell minutes behind on a loaded
+        machine, and in one run stopped receiving altogether (idle for 4 minutes, no
+        warning, the bag ending at 34.6 s simulated while the sim ran on to 300 s).
+        """
+        self._received(topic, type_name, stamped, data, info)
+        for _ in range(BURST - 1):
+            with subscription.handle:
+                taken = subscription.handle.take_message(subscription.msg_type, True)
+            if taken is None:
+                return
+            self._received(topic, type_name, stamped, *taken)
 
     def _received(self, topic, type_name, stamped, data, info):
         wall = time.monotonic_ns()
         source = info['source_timestamp']
+        self.last_source[topic], self.last_taken[topic] = source, wall * 1e-9
         stamp = stamp_of(data) if stamped else None
         if topic == self.time_base:
             stamp, gap = self.epochs.time_base(topic, stamp, source)
@@ -219,20 +255,11 @@ def record(node, stop):
     """Create the bag and record until SIGINT or SIGTERM; the exit code."""
     from rclpy.executors import SingleThreadedExecutor
 
-    from ..logs.bag_writer import CHUNK_SIZE, BagExistsError, BagWriteError, BagWriter
-    node.declare_parameter('output', '')
-    node.declare_parameter('overwrite', False)
-    node.declare_parameter('topics', sorted(known_topics()))
-    node.declare_parameter('queue_depth', 10000)
-    node.declare_parameter('chunk_size', CHUNK_SIZE)
-    node.declare_parameter('compression', 'zstd')
-    value = {n: node.get_parameter(n).value for n in (
-        'output', 'overwrite', 'topics', 'queue_depth', 'chunk_size', 'compression')}
+    from ..logs.bag_writer import BagExistsError, BagWriteError, BagWriter
+    from ..ros.node_params import declare_settings
+    value = declare_settings(node, settings(node.get_namespace()), read_only=True)
     if not value['output']:
         return refuse(NODE_NAME, 'no output bag: pass --ros-args -p output:=DIR')
-    if value['compression'] not in ('zstd', 'lz4', 'none'):
-        return refuse(NODE_NAME, f'compression = {value["compression"]!r}: expected zstd, lz4 '
-                                 'or none')
     try:
         writer = BagWriter(value['output'], overwrite=value['overwrite'],
                            chunk_size=value['chunk_size'], compression=value['compression'])
@@ -240,7 +267,8 @@ def record(node, stop):
         return refuse(NODE_NAME, f'{error} (-p overwrite:=true replaces a bag)')
     except BagWriteError as error:
         return refuse(NODE_NAME, f'output = {error}')
-    recorder = RecorderNode(node, writer, list(value['topics']), value['queue_depth'])
+    topics = [node.resolve_topic_name(t, only_expand=True) for t in value['topics']]
+    recorder = RecorderNode(node, writer, topics, value['queue_depth'])
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     node.get_logger().info(f'recording {len(value["topics"])} topics to {writer.path}')
@@ -253,9 +281,7 @@ def record(node, stop):
                 recorder.poll_scenario()
                 recorder.release_held()
                 next_graph = time.monotonic() + GRAPH_PERIOD
-        deadline = time.monotonic() + DRAIN_TIME    # take what is already queued
-        while time.monotonic() < deadline:
-            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
+        drain(executor, recorder, time.time_ns())
     except BagWriteError as error:
         return refuse(NODE_NAME, error)
     finally:
@@ -267,9 +293,50 @@ def record(node, stop):
     return 0
 
 
+def drain(executor, recorder, stopped_ns):
+    """Take what was published before the stop (``stopped_ns``, wall), then return.
+
+    On a loaded machine the recorder runs seconds behind the sim, and
+    messages are still on their way when the signal comes; a fixed 0.3 s
+    for the backlog lost its end (up to 2.6 simulated s at factor 4, and
+    thousands of messages of a burst).
+    """
+    start = time.monotonic()
+    while time.monotonic() < start + DRAIN_LIMIT:
+        executor.spin_once(timeout_sec=SPIN_TIMEOUT / 5)
+        now = time.monotonic()
+        if all(recorder.last_source.get(topic, 0) > stopped_ns
+               or now - max(recorder.last_taken.get(topic, start), start) > DRAIN_QUIET
+               for topic in recorder.subscriptions):
+            return
+
+
+def settings(namespace='/'):
+    """The recorder's parameters as settings (read at start-up; ramming_sim.ros.node_params)."""
+    from ..logs.bag_writer import CHUNK_SIZE
+    from ..node_settings import Setting
+    from ..params import Limit
+    return {
+        'output': Setting('', None, 'bag directory'),
+        'overwrite': Setting(False, None, 'replace an existing bag'),
+        'topics': Setting(sorted(known_topics(namespace)), None, 'topics to record'),
+        'queue_depth': Setting(10000, Limit(1, 1_000_000, 'messages', 'subscription depth',
+                                            low_open=False)),
+        'chunk_size': Setting(CHUNK_SIZE, Limit(1024, 1_000_000_000, 'bytes',
+                                                'MCAP chunk size', low_open=False)),
+        'compression': Setting('zstd', None, 'chunk compression',
+                               choices=('zstd', 'lz4', 'none')),
+    }
+
+
 def _make_node():
-    import rclpy
-    return rclpy.create_node(NODE_NAME)
+    from rclpy.node import Node
+
+    from ..ros.node_params import CheckedParameters
+
+    class Recorder(CheckedParameters, Node):
+        pass
+    return Recorder(NODE_NAME, automatically_declare_parameters_from_overrides=True)
 
 
 def main(argv=None):

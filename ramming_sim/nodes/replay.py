@@ -15,6 +15,7 @@ import sys
 import time
 
 from ..control.supervision import StopRequest
+from ..params import Limit, ParameterError
 from ..ros_env import ensure_ament_prefix
 from .command_line import refuse, split_ros_args
 
@@ -22,6 +23,8 @@ NODE_NAME = 'replay'
 CLOCK_TOPIC = '/clock'
 MIN_DEPTH = 100             # publisher history: enough for reliable 100 Hz topics
 ACK_TIMEOUT = 4.0           # s wall for acknowledgements (Fast DDS heartbeats come every 3 s)
+RATE = Limit(0.0, 1000.0, '1', 'playback rate, log seconds per wall second')
+DELAY = Limit(0.0, 3600.0, 's', 'wall seconds before the first message', low_open=False)
 
 
 def _parser():
@@ -96,13 +99,33 @@ def play(node, bag, topics, args, stop):
     return 0
 
 
+def _checked_node():
+    """The replay node: it has no parameters, so any name given is refused (ParameterError)."""
+    from rclpy.node import Node
+
+    from ..ros.node_params import CheckedParameters, declare_settings
+
+    class Replay(CheckedParameters, Node):
+        pass
+    node = Replay(NODE_NAME, automatically_declare_parameters_from_overrides=True)
+    try:
+        declare_settings(node, {})
+    except ParameterError:
+        node.destroy_node()
+        raise
+    return node
+
+
 def main(argv=None):
     """Entry point of ``ros2 run ramming_sim replay BAG``."""
     argv = sys.argv[1:] if argv is None else argv
     own, ros = split_ros_args(argv)
     args = _parser().parse_args(own)
-    if not args.rate > 0.0:
-        return refuse(NODE_NAME, f'--rate {args.rate:g}: must be positive')
+    try:
+        RATE.check(args.rate, '--rate')
+        DELAY.check(args.delay, '--delay')
+    except ParameterError as error:
+        return refuse(NODE_NAME, error)
     ensure_ament_prefix()
     from ..logs.bag_reader import Bag, BagError
     try:
@@ -128,8 +151,11 @@ def main(argv=None):
     stop = StopRequest().install()
     node = None
     try:
-        node = rclpy.create_node(NODE_NAME)
+        node = _checked_node()
         return play(node, bag, topics, args, stop)
+    except ParameterError as error:
+        return refuse(NODE_NAME, f'{error}: its settings are the options --rate, --loop, '
+                                 '--topics, --delay, --no-clock')
     except BagError as error:
         return refuse(NODE_NAME, f'{error}; stopped after the readable part')
     finally:

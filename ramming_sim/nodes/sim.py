@@ -10,9 +10,10 @@ docs/ros_interface.md.
 import argparse
 import sys
 
-from ..params import ParameterError
-from ..ros_env import ensure_ament_prefix
-from .command_line import refuse, split_ros_args
+from .command_line import split_ros_args
+from .stoppable import run_stoppable
+
+SPIN_TIMEOUT = 0.05     # s wall: how often a stop signal is looked at when idle
 
 
 def _parser():
@@ -24,36 +25,29 @@ def _parser():
 
 
 def run(argv):
-    """Initialise ROS with the packaged scenario file first, spin the node; the exit code."""
-    ensure_ament_prefix()
-    import rclpy
-    from rclpy.exceptions import ParameterException
-    from rclpy.executors import ExternalShutdownException
-    from rclpy.impl.implementation_singleton import rclpy_implementation
+    """Initialise ROS with the packaged scenario file first, spin the node; the exit code.
 
+    Without rclpy's signal handler (:func:`~ramming_sim.nodes.stoppable.run_stoppable`):
+    its KeyboardInterrupt could strike inside rclpy's own objects (a half-made
+    ``Future`` then printed a traceback as the sim exited on SIGINT).
+    """
     from ..ros.node_params import default_scenario_file
-    from ..ros.sim_node import SimNode
+    ros_args = ['--ros-args', '--params-file', default_scenario_file(), '--', *argv]
+    return run_stoppable('sim', ros_args, _make_node, _spin)
 
-    args = ['sim', '--ros-args', '--params-file', default_scenario_file(), '--', *argv]
-    try:
-        rclpy.init(args=args)
-    except rclpy_implementation.RCLError as error:
-        return refuse('sim', str(error).split('\n')[0])
-    node = None
-    try:
-        node = SimNode()
-        rclpy.spin(node)
-    except (ParameterError, ParameterException) as error:
-        return refuse('sim', error)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except rclpy_implementation.RCLError:
-        if rclpy.ok():
-            raise               # a shutdown signal during a publish is a clean stop
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+
+def _make_node():
+    from ..ros.sim_node import SimNode
+    return SimNode()
+
+
+def _spin(node, stop):
+    """Serve the node's timers and callbacks until SIGINT or SIGTERM; exit code 0."""
+    from rclpy.executors import SingleThreadedExecutor
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    while not stop.requested:
+        executor.spin_once(timeout_sec=SPIN_TIMEOUT)
     return 0
 
 
@@ -62,7 +56,4 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     own, _ = split_ros_args(argv)
     _parser().parse_args(own)
-    try:
-        return run(argv)
-    except KeyboardInterrupt:
-        return 0
+    return run(argv)

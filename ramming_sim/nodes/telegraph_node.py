@@ -5,7 +5,6 @@ import sys
 import threading
 import time
 
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import Float64
@@ -17,30 +16,33 @@ from ..control.telegraph import (
     parse_order,
     thrust_table,
 )
+from ..node_settings import Setting
+from ..params import Limit
+from ..ros.node_params import CheckedParameters, declare_settings
 from .telegraph import NODE_NAME
 
 SPIN_TIMEOUT = 0.05         # s wall
 FINAL_WAIT = 0.5            # s wall, for the stop order to leave before the node goes
 THRUST_RANGE = 1.0e8        # N, magnitude allowed in the table
 END_OF_INPUT = None
+#: the parameters (read at start-up; checked by ramming_sim.ros.node_params)
+SETTINGS = {
+    **{order: Setting(DEFAULT_THRUST[order], Limit(
+        -THRUST_RANGE, THRUST_RANGE, 'N', f'thrust_cmd for "{order.replace("_", " ")}", whole '
+        'ship, ahead positive', low_open=False)) for order in ORDERS},
+    'command_period': Setting(0.5, Limit(0.01, 60.0, 's', 'wall period at which the order in '
+                                         'force is repeated', low_open=False)),
+}
 
 
-class TelegraphNode(Node):
+class TelegraphNode(CheckedParameters, Node):
     """Publishes the thrust of the order in force."""
 
     def __init__(self):
-        super().__init__(NODE_NAME)
-        range_ = [FloatingPointRange(from_value=-THRUST_RANGE, to_value=THRUST_RANGE, step=0.0)]
-        values = {order: self.declare_parameter(order, DEFAULT_THRUST[order], ParameterDescriptor(
-            name=order, description=f'thrust_cmd for "{order.replace("_", " ")}" [N], whole '
-                                    'ship, ahead positive', floating_point_range=range_)).value
-                  for order in ORDERS}
+        super().__init__(NODE_NAME, automatically_declare_parameters_from_overrides=True)
+        values = declare_settings(self, SETTINGS, read_only=True)
         self.table = thrust_table(values)
-        self.period = self.declare_parameter(
-            'command_period', 0.5, ParameterDescriptor(
-                name='command_period', description='wall period at which the order in force '
-                'is repeated [s]', floating_point_range=[
-                    FloatingPointRange(from_value=0.01, to_value=60.0, step=0.0)])).value
+        self.period = values['command_period']
         self.publisher = self.create_publisher(Float64, 'thrust_cmd', 10)
         self.order = 'stop'
         self.sent = -float('inf')   # wall s of the last publication

@@ -24,7 +24,7 @@ from ..core import NumericalInstabilityError, Simulator
 from ..params import ParameterError
 from ..scenario_file import NODE_NAME
 from . import messages
-from .node_params import coerce, declare, is_double, validate
+from .node_params import CheckedParameters, coerce, declare, is_double, validate
 from .pacing import TICK_BUDGET, Pacer
 from .topics import DEFAULT_QOS, PublishSchedule, topic_table
 
@@ -36,8 +36,12 @@ SIM_TIME_REFUSED = ('use_sim_time: the sim node is the clock source and cannot r
                     'simulated time; leave use_sim_time false for it')
 
 
-class SimNode(Node):
-    """Owns one :class:`Simulator`; converts its state to ROS messages."""
+class SimNode(CheckedParameters, Node):
+    """Owns one :class:`Simulator`; converts its state to ROS messages.
+
+    A set_parameters request is checked value by value first
+    (:class:`CheckedParameters`), then as a whole (:meth:`_check`).
+    """
 
     def __init__(self):
         super().__init__(NODE_NAME, automatically_declare_parameters_from_overrides=True)
