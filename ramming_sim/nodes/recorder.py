@@ -57,6 +57,9 @@ DRAIN_LIMIT = 10.0
 #: messages of one topic taken per executor callback (RecorderNode._burst)
 BURST = 100
 TIME_BASE = '/odom'
+#: rmw's placeholders for the node of an endpoint whose node is not yet discovered
+#: (rmw_dds_common's graph cache)
+UNKNOWN_NODE = ('_NODE_NAME_UNKNOWN_', '_NODE_NAMESPACE_UNKNOWN_')
 #: relative, as the autopilot names them: resolved in the recorder's namespace
 AUTOPILOT_TOPICS = (('thrust_cmd', 'std_msgs/msg/Float64', False),
                     ('autopilot/phase', 'std_msgs/msg/String', True))   # transient local
@@ -215,7 +218,10 @@ class RecorderNode:
         if self._client is None:
             odom = next((t for t in self.subscriptions if t.endswith('/odom')), None)
             publishers = self.node.get_publishers_info_by_topic(odom) if odom else []
-            if not publishers:
+            # discovery can report the odom writer before the node it belongs to: its
+            # names are placeholders then (a client on them waits forever), so ask later
+            if not publishers or {publishers[0].node_name,
+                                  publishers[0].node_namespace} & set(UNKNOWN_NODE):
                 return
             ns = publishers[0].node_namespace.rstrip('/')
             self._client = self.node.create_client(
