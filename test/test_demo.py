@@ -2,7 +2,9 @@
 
 One demo run at the demo's default real-time factor (module fixture, a few
 minutes) feeds the checks; a second, interrupted run checks that nothing it
-started outlives it.
+started outlives it. Its rams are timed out at RAM_TIME_LIMIT simulated
+seconds, not the scenario's 120 s: in 4 m ice a ram breaks floe after floe
+until the limit, so a shorter one checks the same and saves minutes.
 """
 
 import math
@@ -31,6 +33,8 @@ pytestmark = [pytest.mark.ros, pytest.mark.slow]
 BIN = Path(sys.executable).parent
 #: two rams: the second has a penetration (arrival minus the first's); a third adds minutes
 RAMS = 2
+#: s simulated: the rams' time limit (sim and autopilot); several floes broken by then
+RAM_TIME_LIMIT = 40.0
 DEMO_TIMEOUT = 720.0        # s wall: above the demo's own 600 s for its rams, plus the report
 #: the autopilot logs penetrations to the mm, the report computes them from the same samples
 PENETRATION_TOLERANCE = 2e-3    # m
@@ -43,7 +47,8 @@ def _start_demo(runs, out_path, mark):
     env = dict(os.environ, PYTHONUNBUFFERED='1', **{MARK: mark})
     with open(out_path, 'w', encoding='utf-8') as out:
         return subprocess.Popen([str(BIN / 'ramming-sim'), 'demo', '--runs', str(runs),
-                                 '--rams', str(RAMS)], env=env, stdout=out,
+                                 '--rams', str(RAMS), '--ram-time-limit', str(RAM_TIME_LIMIT)],
+                                env=env, stdout=out,
                                 stderr=subprocess.STDOUT, start_new_session=True)
 
 
@@ -101,7 +106,8 @@ def test_demo_writes_the_run_directory_and_prints_the_table(demo):
 
 def test_at_least_three_rams_near_five_metres_per_second(summaries, log):
     assert len(summaries) >= RAMS and len(report.rams(log)) >= RAMS
-    limit = Scenario().sim.ram_time_limit
+    limit = RAM_TIME_LIMIT
+    assert log.scenario.sim.ram_time_limit == limit < Scenario().sim.ram_time_limit
     assert 4.5 < summaries[0].impact_speed < 5.5, summaries[0]
     for summary in summaries:
         # later rams meet the floes of the earlier ones in the channel first, slower
@@ -188,7 +194,11 @@ def test_interrupted_demo_leaves_no_process_behind(tmp_path):
             assert process.poll() is None, out_path.read_text()
             time.sleep(0.2)
         assert len(_marked_processes(mark)) >= 4      # the demo and its three children
-        time.sleep(2.0)
+        # interrupted while it follows the rams: once it shows the autopilot's progress
+        while 'ram 1 of' not in out_path.read_text() and time.monotonic() < end:
+            assert process.poll() is None, out_path.read_text()
+            time.sleep(0.2)
+        assert 'ram 1 of' in out_path.read_text(), out_path.read_text()
         os.killpg(process.pid, signal.SIGINT)
         assert process.wait(30.0) == 130
     finally:

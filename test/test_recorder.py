@@ -11,7 +11,8 @@ import time
 import numpy as np
 from package_facts import CHECKOUT
 import pytest
-from ros_helpers import Probe, run_node, start_node, stop_node
+from ros_helpers import Probe, run_node, seconds, start_node, stop_node
+from rosgraph_msgs.msg import Clock
 
 from ramming_sim.cli.demo import HOLD_FACTOR, REAL_TIME_FACTOR
 from ramming_sim.logs.bag_reader import Bag
@@ -23,7 +24,10 @@ pytestmark = [pytest.mark.ros, pytest.mark.slow]
 SIM_NODE = 'ramming_sim'
 CONFIG = str(CHECKOUT / 'config' / 'shirase_ii.yaml')
 PERIOD_NS = 10_000_000          # odom at 100 Hz of simulated time
-RECORD_WALL = 6.0               # s of wall time recorded at the demo's real-time factor
+#: s of simulated time recorded at the demo's real-time factor (6 s of wall time when the
+#: machine keeps up; a loaded one takes longer, and records the same)
+RECORD_SIMULATED = 18.0
+RECORD_TIMEOUT = 120.0          # s wall: a bound for failing, not a measure
 
 
 @pytest.fixture
@@ -57,14 +61,17 @@ def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_en
     sim = start_node('sim', ['--ros-args', '--params-file', CONFIG, '-p', 'ice.thickness:=3.5',
                              '-p', f'sim.real_time_factor:={HOLD_FACTOR}'], ros_env, sim_log)
     recorder = start_node('recorder', ['--ros-args', '-p', f'output:={bag}'], ros_env, rec_log)
+    probe.subscribe('/clock', Clock)
+    clock = probe.received['/clock']
     try:
         assert probe.spin_until(lambda: recorder_matched(probe), 60.0), rec_log.read_text()
         assert probe.spin_until(
             lambda: probe.node.get_publishers_info_by_topic('/odom'), 60.0), sim_log.read_text()
-        time.sleep(1.0)
+        time.sleep(1.0)     # graph to matched endpoints: nothing to observe (the demo's settle)
         assert probe.set_parameter(SIM_NODE, 'sim.real_time_factor',
                                    REAL_TIME_FACTOR).successful
-        time.sleep(RECORD_WALL)
+        assert probe.spin_until(lambda: clock and seconds(clock[-1][1].clock)
+                                >= RECORD_SIMULATED, RECORD_TIMEOUT), sim_log.read_text()
         recorder.terminate()        # SIGTERM
         recorder.wait(30)
     finally:

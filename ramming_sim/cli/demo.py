@@ -61,6 +61,10 @@ def add_arguments(parser):
                         help='parent of the run directory runs/<timestamp> (default runs)')
     parser.add_argument('--timeout', type=float, default=TIMEOUT,
                         help=f'wall seconds allowed for the rams (default {TIMEOUT:g})')
+    parser.add_argument('--ram-time-limit', type=float, default=None, metavar='S',
+                        help='simulated seconds after first contact at which a ram is timed '
+                             'out, for the sim (its record: the report) and the autopilot '
+                             "(default: the scenario's sim.ram_time_limit)")
 
 
 def demo_environment():
@@ -205,13 +209,16 @@ def start_all(processes, graph, args):
 
     The autopilot starts last: it would take a held sim's silence for a lost link.
     """
+    limit = getattr(args, 'ram_time_limit', None)
+    limits = ([], []) if limit is None else (['-p', f'sim.ram_time_limit:={float(limit)}'],
+                                             ['-p', f'ram_time_limit:={float(limit)}'])
     processes.start('sim', ['-p', f'ice.thickness:={float(args.thickness)}',
                             '-p', 'sim.initial_speed:=0.0',
-                            '-p', f'sim.real_time_factor:={HOLD_FACTOR}'])
+                            '-p', f'sim.real_time_factor:={HOLD_FACTOR}', *limits[0]])
     graph.wait('the sim', graph.sim_ready, processes)
     graph.wait('the recorder subscribed to the sim', _recorder_listens, processes)
     processes.start('autopilot', ['-p', f'rams:={args.rams}', '-p',
-                                  f'backing_distance:={float(args.backing_distance)}'])
+                                  f'backing_distance:={float(args.backing_distance)}', *limits[1]])
     graph.wait('the autopilot subscribed to the sim', _autopilot_listens, processes)
     time.sleep(SETTLE_TIME)
     graph.set_real_time_factor(args.real_time_factor)
@@ -274,16 +281,34 @@ def follow_autopilot(processes, timeout):
 
 
 def write_report(run_dir, bag):
-    """Monitoring CSV, table and figures of the bag into ``run_dir``; the printed table."""
-    from .main import main as cli
-    if cli(['export', str(bag), '-o', str(run_dir / 'monitoring.csv')]) != 0:
-        raise DemoError('export of the bag failed')
-    text = io.StringIO()
+    """Monitoring CSV, table and figures of the bag into ``run_dir``; the printed table.
+
+    What ``ramming-sim export`` and ``ramming-sim report --out run_dir`` write,
+    from one reading of the bag (decoding it is most of their cost).
+    """
+    from ..logs.monitoring import write_csv
+    from ..logs.report import load
+    from ..params import ParameterError
+    from ..user_error import UserError
+    from . import report as report_command
+    refusals = (ParameterError, UserError, OSError)
+    try:
+        log = load(str(bag))
+        if log.bag.damage:
+            print(f'ramming-sim export: warning: {log.bag.damage}', file=sys.stderr)
+        with open(run_dir / 'monitoring.csv', 'w', newline='', encoding='utf-8') as stream:
+            write_csv(log, stream)
+    except refusals as error:
+        raise DemoError(f'export of the bag failed: {error}') from None
+    text, failure = io.StringIO(), None
     with redirect_stdout(text):
-        code = cli(['report', str(bag), '--out', str(run_dir)])
+        try:
+            report_command.write(log, str(bag), str(run_dir))
+        except refusals as error:
+            failure = error
     (run_dir / 'table.txt').write_text(text.getvalue(), encoding='utf-8')
-    if code != 0:
-        raise DemoError(f'report of the bag failed (code {code})')
+    if failure is not None:
+        raise DemoError(f'report of the bag failed: {failure}')
     return text.getvalue()
 
 

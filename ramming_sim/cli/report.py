@@ -28,19 +28,27 @@ def add_arguments(parser):
 
 
 def run(args):
-    log = report.load(args.log)
+    return write(report.load(args.log), args.log, args.out, args.measured)
+
+
+def write(log, name, out=None, measured=False):
+    """The report of ``log`` (a loaded ShipLog, read from path ``name``): print it, write DIR.
+
+    :func:`run` reads the log; ``ramming-sim demo``, which has it loaded for
+    the export already, calls this directly.
+    """
     damage = log.bag.damage if log.bag is not None else None
     ram_list = report.rams(log)
     if not ram_list:
-        raise UserError(f'{args.log}: no completed ram in the log'
+        raise UserError(f'{name}: no completed ram in the log'
                         + (f' (damaged: {damage})' if damage else ''))
-    out = args.out or os.path.normpath(args.log).rsplit('.', 1)[0] + '_report'
+    out = out or os.path.normpath(name).rsplit('.', 1)[0] + '_report'
     writable_dir(out, '--out')
     if damage:
         print(f'ramming-sim report: warning: {damage}', file=sys.stderr)
     print('\n'.join(report.ram_lines(ram_list, log)))
     print()
-    measured = report.read_measured() if args.measured else None
+    measured = report.read_measured() if measured else None
     print('\n'.join(report.band_lines(report.bands(ram_list), measured)))
     paths = list(plots.write_all(log, ram_list, out).values()) + ram_paths(log, ram_list, out)
     print()

@@ -22,6 +22,7 @@ draws the same figures from either source.
 
 from dataclasses import dataclass
 import math
+import struct
 
 import numpy as np
 
@@ -75,17 +76,62 @@ def campaign_views(campaign, scenario):
     return views
 
 
-def _markers(log):
-    """[(stamp ns, MarkerArray)] of the log's ``floes`` topic, in stamp order."""
-    topic = log.floes_topic()
-    if topic is None:
-        return []
-    out = []
-    for _, _, msg in log.bag.decoded([topic]):
-        if msg.markers:
-            stamp = msg.markers[0].header.stamp
-            out.append((stamp_ns(stamp.sec, stamp.nanosec), msg))
-    return sorted(out, key=lambda pair: pair[0])
+#: the floes topic's type, and what :func:`_peek` reads of its CDR bytes: the count of
+#: markers and the stamp of the first (offsets 4 and 8: the encapsulation header first)
+MARKER_ARRAY = 'visualization_msgs/msg/MarkerArray'
+_PEEK = struct.Struct('<IiI')
+
+
+class _PeekMismatchError(Exception):
+    """A decoded MarkerArray is not what its bytes were read as: decode them all."""
+
+
+def _peek(message):
+    """(markers, stamp ns of the first) of a little-endian MarkerArray's bytes, or None."""
+    data = message.data
+    if message.type_name != MARKER_ARRAY or data[:2] != b'\x00\x01' or len(data) < 16:
+        return None
+    count, sec, nanosec = _PEEK.unpack_from(data, 4)
+    return count, stamp_ns(sec, nanosec)
+
+
+class _Markers:
+    """The log's non-empty ``floes`` MarkerArrays in stamp order, decoded when asked for.
+
+    Decoding a MarkerArray is the costly part of reading a bag; the frames of
+    the rams need only the arrays within them. The stamps (of the first marker)
+    are read from the bytes; each array decoded must agree (else _PeekMismatchError).
+    With ``lazy`` False, or bytes not read as expected, every array is decoded.
+    """
+
+    def __init__(self, log, lazy=True):
+        topic = log.floes_topic()
+        self.bag = log.bag
+        raw = [] if topic is None else list(log.bag.messages([topic]))
+        peeked = [_peek(m) for m in raw] if lazy else [None]
+        if None in peeked:
+            pairs = []
+            for message in raw:
+                msg = self.bag.decode(message)
+                if msg.markers:
+                    stamp = msg.markers[0].header.stamp
+                    pairs.append((stamp_ns(stamp.sec, stamp.nanosec), msg))
+            self.items = sorted(pairs, key=lambda pair: pair[0])
+        else:
+            self.items = sorted(((stamp, m) for (count, stamp), m in zip(peeked, raw) if count),
+                                key=lambda pair: pair[0])
+        self.stamps = np.array([s for s, _ in self.items], dtype=np.int64)
+
+    def __getitem__(self, i):
+        """(stamp ns, decoded MarkerArray) of the i-th array."""
+        stamp, msg = self.items[i]
+        if not hasattr(msg, 'markers'):
+            msg = self.bag.decode(msg)
+            first = msg.markers[0].header.stamp if msg.markers else None
+            if first is None or stamp_ns(first.sec, first.nanosec) != stamp:
+                raise _PeekMismatchError(f'MarkerArray at log time {self.items[i][1].log_time}')
+            self.items[i] = stamp, msg
+        return stamp, msg
 
 
 def _pitch_of(marker):
@@ -149,14 +195,19 @@ def log_views(log, ram_list):
     """
     if log.touching is None:
         return []
-    markers = _markers(log)
-    stamps = np.array([s for s, _ in markers], dtype=np.int64)
+    try:
+        return _views(log, ram_list, _Markers(log))
+    except _PeekMismatchError:
+        return _views(log, ram_list, _Markers(log, lazy=False))
+
+
+def _views(log, ram_list, markers):
     views = []
     for ram in ram_list:
         samples = slice(ram.first, ram.last + 1)
         end_ns = int(log.t_ns[ram.last])
-        lo, hi = np.searchsorted(stamps, [ram.start_ns, end_ns], side='right')
-        frames = [_frame(log, ram.start_ns, s, msg) for s, msg in markers[lo:hi]]
+        lo, hi = np.searchsorted(markers.stamps, [ram.start_ns, end_ns], side='right')
+        frames = [_frame(log, ram.start_ns, *markers[i]) for i in range(lo, hi)]
         t_ns = log.t_ns[samples]
         views.append(RamView(
             index=ram.index, t=(t_ns - ram.start_ns) / NS, speed=log.speed[samples],
