@@ -310,7 +310,7 @@ def _outline(q, size, a, corners):
 
 
 @njit(cache=True, inline='always')
-def _clear_of_hull(corners, r, world_hull, normals):
+def _clear_of_hull(corners, x0, x1, r, world_hull, normals):
     """True when no circle of radius ``r`` within ``corners`` can touch the hull's lower boundary.
 
     A circle touches where its distance below the segment over it
@@ -319,8 +319,6 @@ def _clear_of_hull(corners, r, world_hull, normals):
     values at the corners: for every segment the outline spans, either all of
     it is farther than ``r`` below, or all of it deeper than the limit.
     """
-    x0 = min(min(corners[0, 0], corners[1, 0]), min(corners[2, 0], corners[3, 0]))
-    x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
     for j in range(_hull_segment(world_hull, x0), _hull_segment(world_hull, x1) + 1):
         low, high = np.inf, -np.inf
         for k in range(4):
@@ -333,16 +331,14 @@ def _clear_of_hull(corners, r, world_hull, normals):
 
 
 @njit(cache=True, inline='always')
-def _against_hull(q, circles, a, n, r, corners, world_hull, normals, acc):
+def _against_hull(q, circles, a, n, r, x0, x1, world_hull, normals, acc):
     """Circles of floe ``a`` touching the hull's lower boundary, into ``acc``.
 
-    When the whole outline (``corners``) lies under one segment, as under the
+    When the whole outline (x from ``x0`` to ``x1``) lies under one segment, as under the
     flat keel, every circle takes that segment's distance
     (:func:`hull_distance`) without a search.
     """
     c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
-    x0 = min(min(corners[0, 0], corners[1, 0]), min(corners[2, 0], corners[3, 0]))
-    x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
     j = _hull_segment(world_hull, x0 - BOX_TEST_MARGIN)
     one_segment = (x0 - BOX_TEST_MARGIN > world_hull[0, 0]
                    and x1 + BOX_TEST_MARGIN < world_hull[world_hull.shape[0] - 1, 0]
@@ -464,9 +460,11 @@ def detect_floe_contacts(m, d, world_hull):
         xa, za = q[a, 0], q[a, 1]
         r = circle_radius[a]
         _outline(q, size, a, corners)
-        if not _clear_of_hull(corners, r, world_hull, normals):
+        x0 = min(min(corners[0, 0], corners[1, 0]), min(corners[2, 0], corners[3, 0]))
+        x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
+        if not _clear_of_hull(corners, x0, x1, r, world_hull, normals):
             acc[:] = 0.0
-            _against_hull(q, circles, a, n_circles[a], r, corners, world_hull, normals, acc)
+            _against_hull(q, circles, a, n_circles[a], r, x0, x1, world_hull, normals, acc)
             _add_contact(contacts, n_contacts, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
         if xa + reach > edge and za - reach < top:
