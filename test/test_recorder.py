@@ -50,9 +50,15 @@ def test_missing_output_is_refused(ros_env):
     assert result.returncode == 2 and 'output' in result.stderr
 
 
-def recorder_matched(probe, topic='/odom'):
-    infos = probe.node.get_subscriptions_info_by_topic(topic)
-    return any(i.node_name == 'recorder' for i in infos)
+#: topics each stamped message of the sim's publish period goes to
+PERIODIC = ('/odom', '/pitch', '/ice_force', '/ice_force/contact', '/ice_force/friction',
+            '/thrust', '/clock')
+
+
+def recorder_matched(probe, topics):
+    return all(any(i.node_name == 'recorder'
+                   for i in probe.node.get_subscriptions_info_by_topic(topic))
+               for topic in topics)
 
 
 def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_env, tmp_path):
@@ -64,7 +70,8 @@ def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_en
     probe.subscribe('/clock', Clock)
     clock = probe.received['/clock']
     try:
-        assert probe.spin_until(lambda: recorder_matched(probe), 60.0), rec_log.read_text()
+        assert probe.spin_until(lambda: recorder_matched(probe, PERIODIC), 60.0), \
+            rec_log.read_text()
         assert probe.spin_until(
             lambda: probe.node.get_publishers_info_by_topic('/odom'), 60.0), sim_log.read_text()
         time.sleep(1.0)     # graph to matched endpoints: nothing to observe (the demo's settle)
@@ -87,6 +94,5 @@ def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_en
     assert len(gaps) == 0, f'odom gaps after stamps {stamps[gaps][:5]}'
     assert scenario_from_record(read.metadata[SCENARIO_RECORD]).ice.thickness == 3.5
     topics = read.topics()
-    for name in ('/odom', '/pitch', '/ice_force', '/ice_force/contact', '/ice_force/friction',
-                 '/thrust', '/clock'):
+    for name in PERIODIC:
         assert topics[name].count == pytest.approx(len(stamps), abs=2), name

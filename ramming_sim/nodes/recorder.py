@@ -112,6 +112,7 @@ class RecorderNode:
         self.times = PublicationTime()
         self.epochs = SimEpochs()
         self.recorded = set(topics)
+        self.cut_ns = None              # wall ns: messages published later are not written
         for topic in topics:
             if topic in self.known:
                 self._subscribe(topic, *self.known[topic])
@@ -152,6 +153,8 @@ class RecorderNode:
         wall = time.monotonic_ns()
         source = info['source_timestamp']
         self.last_source[topic], self.last_taken[topic] = source, wall * 1e-9
+        # after the stop, the time base still dates the unstamped messages held before it
+        before_cut = self.cut_ns is None or source <= self.cut_ns
         stamp = stamp_of(data) if stamped else None
         if topic == self.time_base:
             stamp, gap = self.epochs.time_base(topic, stamp, source)
@@ -161,9 +164,11 @@ class RecorderNode:
         elif stamped:
             stamp = self.epochs.log_time(topic, stamp, source)
             released = []
-        else:
+        elif before_cut:
             released = self.times.unstamped(source, (topic, type_name, data), wall)
-        if stamped and topic in self.recorded:
+        else:
+            released = self.times.expire(wall)
+        if stamped and before_cut and topic in self.recorded:
             self._write(topic, type_name, data, stamp)
         self._write_released(released)
 
@@ -305,8 +310,12 @@ def drain(executor, recorder, stopped_ns):
     On a loaded machine the recorder runs seconds behind the sim, and
     messages are still on their way when the signal comes; a fixed 0.3 s
     for the backlog lost its end (up to 2.6 simulated s at factor 4, and
-    thousands of messages of a burst).
+    thousands of messages of a burst). What was published after the stop is
+    taken but not written, so every topic of the bag ends at the same instant:
+    a burst of odom taken past the stop once left the pitch 3 messages short
+    of it in a CI run.
     """
+    recorder.cut_ns = stopped_ns
     start = time.monotonic()
     while time.monotonic() < start + DRAIN_LIMIT:
         executor.spin_once(timeout_sec=SPIN_TIMEOUT / 5)
