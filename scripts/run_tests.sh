@@ -11,4 +11,4 @@ export ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE
 echo "run_tests: ROS_DOMAIN_ID=$ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST"
 
 .venv/bin/ruff check ramming_sim test bench
-.venv/bin/python -m pytest -q test
+.venv/bin/python -m pytest -q --durations=30 test

@@ -7,6 +7,7 @@ seconds, not the scenario's 120 s: in 4 m ice a ram breaks floe after floe
 until the limit, so a shorter one checks the same and saves minutes.
 """
 
+import contextlib
 import math
 import os
 from pathlib import Path
@@ -205,7 +206,11 @@ def test_interrupted_demo_leaves_no_process_behind(tmp_path):
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGKILL)
             process.wait()
-    assert _marked_processes(mark) == []
+        left = _marked_processes(mark)
+        for pid in left:    # so that a failure here does not disturb the tests after it
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+    assert left == []
     for pid in map(int, re.findall(r'\(pid (\d+)\)', out_path.read_text())):
         with pytest.raises(ProcessLookupError):
             os.killpg(pid, 0)

@@ -10,7 +10,8 @@ backs off, rams ``--rams`` times and exits; then the recorder is stopped
 (SIGINT: it finalises the bag), then the sim, and the monitoring CSV, the
 table and the PNG figures are written next to the bag. On Ctrl-C, on a
 timeout or when a process fails, every process it started is killed (its
-whole process group) before it returns.
+whole process group) before it returns; if the demo itself is killed, they
+get SIGTERM (the recorder finalises its bag).
 """
 
 from contextlib import redirect_stdout
@@ -24,6 +25,7 @@ import sys
 import time
 
 from ..control.autopilot import AutopilotSettings, RamSummary
+from ..nodes.stoppable import PARENT_VARIABLE
 from ..ros_env import ensure_ament_prefix
 
 #: the defaults: impact speed about 5 m/s in 4 m ice; 3 rams of up to 120 s each
@@ -71,13 +73,14 @@ def demo_environment():
     """Set up this process's environment, which the children inherit; return it.
 
     The ament prefix, a private domain unless ROS_DOMAIN_ID is set, localhost-only
-    discovery, unbuffered output.
+    discovery, unbuffered output; the children's, also this process's pid, so they
+    stop when it dies (:func:`ramming_sim.nodes.stoppable.stop_with_parent`).
     """
     ensure_ament_prefix()
     os.environ.setdefault('ROS_DOMAIN_ID', str(os.getpid() % 100 + 1))
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     os.environ['PYTHONUNBUFFERED'] = '1'
-    return dict(os.environ)
+    return dict(os.environ, **{PARENT_VARIABLE: str(os.getpid())})
 
 
 @dataclass
