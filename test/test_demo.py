@@ -36,6 +36,9 @@ BIN = Path(sys.executable).parent
 RAMS = 2
 #: s simulated: the rams' time limit (sim and autopilot); several floes broken by then
 RAM_TIME_LIMIT = 40.0
+#: asked of the sim: twice the demo's 3, so that the test takes half the wall time; on the
+#: 2-core machine the three processes reach 4-6 (the recorder's queues hold 100 s of the sim)
+REAL_TIME_FACTOR = 6.0
 DEMO_TIMEOUT = 720.0        # s wall: above the demo's own 600 s for its rams, plus the report
 #: the autopilot logs penetrations to the mm, the report computes them from the same samples
 PENETRATION_TOLERANCE = 2e-3    # m
@@ -48,7 +51,8 @@ def _start_demo(runs, out_path, mark):
     env = dict(os.environ, PYTHONUNBUFFERED='1', **{MARK: mark})
     with open(out_path, 'w', encoding='utf-8') as out:
         return subprocess.Popen([str(BIN / 'ramming-sim'), 'demo', '--runs', str(runs),
-                                 '--rams', str(RAMS), '--ram-time-limit', str(RAM_TIME_LIMIT)],
+                                 '--rams', str(RAMS), '--ram-time-limit', str(RAM_TIME_LIMIT),
+                                 '--real-time-factor', str(REAL_TIME_FACTOR)],
                                 env=env, stdout=out,
                                 stderr=subprocess.STDOUT, start_new_session=True)
 
@@ -65,6 +69,18 @@ def _marked_processes(mark):
         except OSError:
             pass
     return found
+
+
+def _signal_state(pid):
+    """Each thread's pending, blocked and caught signals (hex masks, /proc), and where it waits."""
+    state = []
+    for task in sorted(Path(f'/proc/{pid}/task').iterdir()):
+        with contextlib.suppress(OSError):
+            lines = (task / 'status').read_text().splitlines()
+            masks = ' '.join(line.split()[1] for line in lines
+                             if line.split(':')[0] in ('SigPnd', 'ShdPnd', 'SigBlk', 'SigCgt'))
+            state.append(f'{task.name}: {masks} {(task / "wchan").read_text()}')
+    return '; '.join(state)
 
 
 @pytest.fixture(scope='module')
@@ -201,7 +217,11 @@ def test_interrupted_demo_leaves_no_process_behind(tmp_path):
             time.sleep(0.2)
         assert 'ram 1 of' in out_path.read_text(), out_path.read_text()
         os.killpg(process.pid, signal.SIGINT)
-        assert process.wait(30.0) == 130
+        try:
+            code = process.wait(30.0)
+        except subprocess.TimeoutExpired:
+            code = f'running 30 s after SIGINT; signal masks: {_signal_state(process.pid)}'
+        assert code == 130, code
     finally:
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGKILL)
