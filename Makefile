@@ -42,7 +42,7 @@ test: venv
 # no long campaign (markers `ros` and `slow`, pyproject.toml).
 test-fast: venv
 	$(VENV)/bin/ruff check ramming_sim test bench
-	$(VENV)/bin/python -m pytest -q -m 'not ros and not slow' test
+	$(VENV)/bin/python -m pytest -q -n 2 --dist loadfile -m 'not ros and not slow' test
 
 lint: venv
 	$(VENV)/bin/ruff check ramming_sim test bench

@@ -1,4 +1,4 @@
-"""Shared pytest setup: a usable ament prefix, DDS isolated on a per-run domain, a Dask cluster."""
+"""Shared pytest setup: a usable ament prefix, DDS isolated per xdist worker, a Dask cluster."""
 
 import os
 
@@ -7,8 +7,12 @@ import pytest
 from ramming_sim.ros_env import ensure_ament_prefix
 
 ensure_ament_prefix()
-# scripts/run_tests.sh picks the domain; a bare `pytest` run derives one from its PID.
+# scripts/run_tests.sh picks the domain (1-100); a bare `pytest` run derives one from its PID.
 os.environ.setdefault('ROS_DOMAIN_ID', str(os.getpid() % 100 + 1))
+# pytest-xdist's workers (gw0, gw1, ...) each take a domain of their own, 100 apart
+# (Fast DDS takes domains up to 232), so their nodes never discover each other
+WORKER = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')
+os.environ['ROS_DOMAIN_ID'] = str(int(os.environ['ROS_DOMAIN_ID']) + 100 * int(WORKER[2:]))
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 
 

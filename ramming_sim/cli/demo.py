@@ -320,7 +320,11 @@ def _interrupt(number, frame):
 
 
 def run(args):
-    signal.signal(signal.SIGTERM, _interrupt)
+    # SIGINT explicitly too: Python keeps an inherited SIG_IGN (a command started in the
+    # background by a non-interactive shell ignores SIGINT), and the demo, ignoring it,
+    # would never stop its children (a test's SIGINT went unheeded for 30 s)
+    for number in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(number, _interrupt)
     if args.rams < 1:
         print('ramming-sim demo: --rams must be at least 1', file=sys.stderr)
         return 2
