@@ -110,6 +110,11 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.05)
         return predicate()
 
+    def subscribed(self, topic, node, namespace=None):
+        """Whether node ``node`` (in ``namespace``, if given) has a subscription on ``topic``."""
+        return any(i.node_name == node and namespace in (None, i.node_namespace)
+                   for i in self.node.get_subscriptions_info_by_topic(topic))
+
     def publish(self, topic, msg):
         if topic not in self._publishers:
             self._publishers[topic] = self.node.create_publisher(type(msg), topic,

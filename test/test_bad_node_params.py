@@ -256,16 +256,13 @@ class Running:
         self.probe.received[topic].clear()
         return self.probe.spin_until(lambda: self.probe.received[topic], timeout)
 
-    def recorder_matched(self):
-        infos = self.probe.node.get_subscriptions_info_by_topic('/odom')
-        return any(i.node_name == 'recorder' for i in infos)
-
     def wait_ready(self):
         if self.ready:
             return
         for name in PUBLISHES:
             assert self.publishing(name, 60.0), self.log(name)
-        assert self.probe.spin_until(self.recorder_matched, 60.0), self.log('recorder')
+        assert self.probe.spin_until(lambda: self.probe.subscribed('/odom', 'recorder'), 60.0), \
+            self.log('recorder')
         self.ready = True
 
     def listed(self, node, name):

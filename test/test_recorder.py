@@ -55,12 +55,6 @@ PERIODIC = ('/odom', '/pitch', '/ice_force', '/ice_force/contact', '/ice_force/f
             '/thrust', '/clock')
 
 
-def recorder_matched(probe, topics):
-    return all(any(i.node_name == 'recorder'
-                   for i in probe.node.get_subscriptions_info_by_topic(topic))
-               for topic in topics)
-
-
 def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_env, tmp_path):
     bag = tmp_path / 'run'
     sim_log, rec_log = tmp_path / 'sim.log', tmp_path / 'recorder.log'
@@ -70,8 +64,8 @@ def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_en
     probe.subscribe('/clock', Clock)
     clock = probe.received['/clock']
     try:
-        assert probe.spin_until(lambda: recorder_matched(probe, PERIODIC), 60.0), \
-            rec_log.read_text()
+        assert probe.spin_until(lambda: all(probe.subscribed(t, 'recorder') for t in PERIODIC),
+                                60.0), rec_log.read_text()
         assert probe.spin_until(
             lambda: probe.node.get_publishers_info_by_topic('/odom'), 60.0), sim_log.read_text()
         time.sleep(1.0)     # graph to matched endpoints: nothing to observe (the demo's settle)

@@ -72,17 +72,12 @@ def _stop(processes, *names):
         stop_node(process, log)
 
 
-def _subscribed(probe, topic, node, ns):
-    return any(i.node_name == node and i.node_namespace == ns
-               for i in probe.node.get_subscriptions_info_by_topic(topic))
-
-
 def _ready(probe, ns):
     """Every subscription of ship ``ns`` in the graph and the probe hearing its odom writer."""
-    return (all(_subscribed(probe, f'{ns}/{topic}', 'recorder', ns)
+    return (all(probe.subscribed(f'{ns}/{topic}', 'recorder', ns)
                 for topic in ('odom', 'pitch', 'thrust', 'thrust_cmd', 'autopilot/phase'))
-            and _subscribed(probe, f'{ns}/odom', 'autopilot', ns)
-            and _subscribed(probe, f'{ns}/thrust_cmd', SIM_NODE, ns)
+            and probe.subscribed(f'{ns}/odom', 'autopilot', ns)
+            and probe.subscribed(f'{ns}/thrust_cmd', SIM_NODE, ns)
             and probe.node.get_publishers_info_by_topic(f'{ns}/odom'))
 
 

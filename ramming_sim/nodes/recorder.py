@@ -167,7 +167,7 @@ class RecorderNode:
         elif before_cut:
             released = self.times.unstamped(source, (topic, type_name, data), wall)
         else:
-            released = self.times.expire(wall)
+            released = []
         if stamped and before_cut and topic in self.recorded:
             self._write(topic, type_name, data, stamp)
         self._write_released(released)

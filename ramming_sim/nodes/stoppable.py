@@ -24,13 +24,13 @@ PARENT_VARIABLE = 'RAMMING_SIM_PARENT'
 _PR_SET_PDEATHSIG = 1       # linux/prctl.h
 
 
-def stop_with_parent(environ=os.environ):
+def stop_with_parent():
     """SIGTERM to this process when the parent named by ``RAMMING_SIM_PARENT`` dies.
 
     Linux's parent-death signal (``prctl(PR_SET_PDEATHSIG)``); if the parent
     is already gone, SIGTERM at once. Nothing without the variable, or off Linux.
     """
-    parent = environ.get(PARENT_VARIABLE)
+    parent = os.environ.get(PARENT_VARIABLE)
     if not parent or not parent.isdigit():
         return
     try:
