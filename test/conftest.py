@@ -7,12 +7,13 @@ import pytest
 from ramming_sim.ros_env import ensure_ament_prefix
 
 ensure_ament_prefix()
-# scripts/run_tests.sh picks the domain (1-100); a bare `pytest` run derives one from its PID.
-os.environ.setdefault('ROS_DOMAIN_ID', str(os.getpid() % 100 + 1))
-# pytest-xdist's workers (gw0, gw1, ...) each take a domain of their own, 100 apart
-# (Fast DDS takes domains up to 232), so their nodes never discover each other
+# scripts/run_tests.sh picks the domain (1-50); a bare `pytest` run derives one from its PID.
+os.environ.setdefault('ROS_DOMAIN_ID', str(os.getpid() % 50 + 1))
+# pytest-xdist's workers (gw0, gw1) each take a domain of their own, 50 apart, so that
+# their nodes never discover each other and both stay in ROS's safe range (0-101: the
+# ports of higher domains fall among Linux's ephemeral ones)
 WORKER = os.environ.get('PYTEST_XDIST_WORKER', 'gw0')
-os.environ['ROS_DOMAIN_ID'] = str(int(os.environ['ROS_DOMAIN_ID']) + 100 * int(WORKER[2:]))
+os.environ['ROS_DOMAIN_ID'] = str(int(os.environ['ROS_DOMAIN_ID']) + 50 * int(WORKER[2:]))
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 
 

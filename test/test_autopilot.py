@@ -125,14 +125,19 @@ def _odom(probe, t, x=-70.0):
 
 
 def _feed(probe, seconds, start=0.0):
-    """Publish 100 Hz-stamped odom and ice_force for ``seconds`` of wall time."""
+    """Publish 100 Hz-stamped odom and ice_force for ``seconds`` of wall time.
+
+    (the last stamp in s, the wall time just before its publication): the
+    autopilot's silence cannot have begun earlier than that.
+    """
     t = start
     end = time.monotonic() + seconds
     while time.monotonic() < end:
         t += 0.01
+        last = time.monotonic()
         _odom(probe, t)
         probe.spin_for(0.01)
-    return t
+    return t, last
 
 
 def _start(ros_env, tmp_path):
@@ -171,8 +176,7 @@ def test_silent_odom_commands_zero_thrust_after_two_seconds(ros_env, tmp_path):
     from ros_helpers import stop_node
     process, probe, log = _start(ros_env, tmp_path)
     try:
-        _feed(probe, 1.5)
-        silent_since = time.monotonic()
+        _, silent_since = _feed(probe, 1.5)
         assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0)
         waited = _thrusts(probe)[-1][0] - silent_since
         assert 2.0 <= waited < 3.5

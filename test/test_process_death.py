@@ -82,7 +82,7 @@ def test_autopilot_holds_back_commands_while_odom_is_silent_then_resumes(
     process = _autopilot(ros_env, log, 'odom_timeout:=4.0')
     try:
         _await_subscriber(probe, process, log)
-        t = _feed(probe, 1.0)
+        t, _ = _feed(probe, 1.0)
         silent_since = time.monotonic()
         probe.spin_for(2.5)                 # odom silent: past command_timeout, not odom_timeout
         held = _commands_after(probe, silent_since + COMMAND_TIMEOUT + SLACK)

@@ -64,6 +64,10 @@ STATE_QOS = Qos(depth=10000)
 #: the floe markers keep 100 s of their 10 Hz too: with the paper model's many floes a
 #: starved recorder fell three MarkerArrays behind a depth of 10 in a demo
 SCENE_QOS = Qos(depth=1000)
+#: the 1 Hz topics keep their 100 s as well: at depth 10 a recorder starved beside a second
+#: test worker lost /diagnostics messages of a demo at real-time factor 6 (10 s simulated
+#: are under 2 s of wall time)
+SLOW_QOS = Qos(depth=100)
 
 
 @dataclass(frozen=True)
@@ -87,9 +91,9 @@ def topic_table(publish_rate=100.0):
         Topic('ice_force/contact', WrenchStamped, publish_rate, STATE_QOS),
         Topic('ice_force/friction', WrenchStamped, publish_rate, STATE_QOS),
         Topic('thrust', Float64, publish_rate, STATE_QOS),
-        Topic('ice_thickness', Float64, ICE_THICKNESS_RATE),
+        Topic('ice_thickness', Float64, ICE_THICKNESS_RATE, SLOW_QOS),
         Topic('floes', MarkerArray, FLOES_RATE, SCENE_QOS),
-        Topic('diagnostics', DiagnosticArray, DIAGNOSTICS_RATE, live_only=True),
+        Topic('diagnostics', DiagnosticArray, DIAGNOSTICS_RATE, SLOW_QOS, live_only=True),
     )
 
 
