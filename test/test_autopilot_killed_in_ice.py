@@ -153,7 +153,7 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
                                 and probe.node.count_subscribers('/odom') >= 3, 60.0), \
             logs['pilot1'].read_text() + logs['recorder'].read_text()
         assert watch.set_parameter(SIM_NODE, 'sim.real_time_factor', FACTOR).successful
-        run_wall, released_at = time.monotonic(), time.time()
+        run_wall = time.monotonic()
         # 'ramming': the autopilot has just taken a sample with the bow in contact
         assert spin_until(lambda: 'ramming' in phases(), 60.0), logs['pilot1'].read_text()
         processes['pilot1'].send_signal(signal.SIGKILL)
@@ -265,14 +265,13 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
     steps = {b - a for a, b in zip(stamps, stamps[1:])}
     assert steps == {PERIOD_NS}, sorted(steps)[:5]
     assert min(stamps) < first_contact < killed_at < paused_at < max(stamps)
-    # the recorder saw the pause as a gap of the same sim (and, had it heard the sim's time
-    # 0 before the release, the hold too): nothing lost in simulated time
+    # the recorder saw the pause as a gap of the same sim, nothing lost in simulated time; so
+    # were the hold, had it heard the sim's time 0 before the release, and any stall of the
+    # sim's publication (Fast DDS after the kill: docs/reliability.md)
     gaps = [line for line in logs['recorder'].read_text().splitlines() if 'no odom for' in line]
     paused = [line for line in gaps if _gap_wall(line) >= 0.8 * (resume_wall - pause_wall)
               and 0.0 <= _logged_at(line) - resumed_at < 1.0]
     assert len(paused) == 1, (gaps, resumed_at)
-    assert all(0.0 <= _logged_at(line) - released_at < 1.0 for line in gaps
-               if line not in paused), (gaps, released_at)
     assert all('0.01 s of simulated time' in line and 'new sim' not in line for line in gaps)
 
     odom, commands = [], []

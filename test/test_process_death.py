@@ -218,7 +218,12 @@ def test_sim_and_autopilot_killed_while_ramming(probe, ros_env, tmp_path):
     assert processes['recorder'].returncode == 0, logs['recorder'].read_text()
     recorder_log = logs['recorder'].read_text()
     gaps = [line for line in recorder_log.splitlines() if 'no odom for' in line]
-    assert len(gaps) == 1 and 'a new sim' in gaps[0], recorder_log
+    # one gap for the kill, a new sim; any other is a stall of the sim's publication that
+    # lost no simulated time (Fast DDS, after earlier tests' SIGKILLs on this domain, can
+    # hold a writer 1-2 s in its shared-memory port health check: docs/reliability.md)
+    assert len([line for line in gaps if 'a new sim' in line]) == 1, recorder_log
+    assert all('a new sim' in line or ', 0.01 s of simulated time' in line for line in gaps), \
+        recorder_log
     assert 'stopped (new sim): thrust_cmd 0 N sent, applied' in logs['pilot2'].read_text()
 
     odom = []
@@ -242,4 +247,4 @@ def test_sim_and_autopilot_killed_while_ramming(probe, ros_env, tmp_path):
           f'the autopilot held back {lag:.2f} s after command_timeout from the last odom heard, '
           f'{tail} heard by the test after the last in the bag, '
           f'{len(odom) - len(first)} of the second in the bag; recorder: '
-          f'{gaps[0].split("]: ")[-1]}')
+          f'{"; ".join(line.split("]: ")[-1] for line in gaps)}')

@@ -238,6 +238,16 @@ class Bag:
                            f'does not decode as {message.type_name} '
                            f'({type(error).__name__}: {error})') from None
 
+    def fixed_layout(self, message):
+        """The fixed-layout decoder its topic learnt from ``message`` (decoding it), or None.
+
+        Only topics of the types below (:data:`_FAST_LAYOUTS`) whose first
+        message decoded alike both ways have one.
+        """
+        self.decode(message)
+        fast = self._fast[message.topic]
+        return fast if fast is not None and fast.classes is not None else None
+
     def decoded(self, topics=None):
         """(topic, log_time ns, message object) in log-time order, optionally of ``topics``."""
         for message in self.messages(topics):
@@ -279,7 +289,8 @@ _STAMP = struct.Struct('<iI')
 _LENGTH = struct.Struct('<I')
 
 
-def _get(msg, path):
+def get_field(msg, path):
+    """The field at a dotted ``path`` of a message object ('' is the message itself)."""
     for name in filter(None, path.split('.')):
         msg = getattr(msg, name)
     return msg
@@ -313,7 +324,7 @@ class _FastDecoder:
         try:
             classes = {}
             for path, fields in self.nested:
-                cls = type(_get(msg, path))
+                cls = type(get_field(msg, path))
                 if tuple(getattr(cls, '__slots__', ())) != fields:
                     raise TypeError(f'{cls} has not the fields {fields}')
                 classes[path] = cls
@@ -323,18 +334,18 @@ class _FastDecoder:
         except Exception:  # noqa: BLE001 - any mismatch: this topic keeps the generic decoder
             self.classes, self.failed = None, True
 
-    def decode(self, data):
-        """The message of ``data``, or None where the generic decoder must decide."""
-        if self.classes is None or data[:2] != b'\x00\x01':
+    def layout(self, data):
+        """(stamp (sec, nanosec) or None, header strings, offset of the first float64) of ``data``.
+
+        None unless ``data`` is little-endian CDR of exactly this layout's length.
+        """
+        if data[:2] != b'\x00\x01':
             return None
         try:
-            objects = {path: cls() for path, cls in self.classes.items()}
-            offset = 4
+            offset, stamp, strings = 4, None, []
             if self.header:
-                stamp = objects['header.stamp']
-                stamp.sec, stamp.nanosec = _STAMP.unpack_from(data, offset)
+                stamp = _STAMP.unpack_from(data, offset)
                 offset += 8
-                strings = []
                 for _ in range(self.strings):
                     offset = 4 + ((offset - 4 + 3) & ~3)
                     (length,) = _LENGTH.unpack_from(data, offset)
@@ -342,15 +353,24 @@ class _FastDecoder:
                     strings.append(bytes(data[offset:offset + length - 1]).decode('utf-8')
                                    if length > 1 else '')
                     offset += length
-                objects['header'].frame_id = strings[0]
-                if self.strings > 1:
-                    objects[''].child_frame_id = strings[1]
-            offset = 4 + ((offset - 4 + 7) & ~7)
-            if len(data) != offset + self.values.size:
-                return None
-            values = self.values.unpack_from(data, offset)
         except (struct.error, UnicodeDecodeError):
             return None
+        offset = 4 + ((offset - 4 + 7) & ~7)
+        return (stamp, strings, offset) if len(data) == offset + self.values.size else None
+
+    def decode(self, data):
+        """The message of ``data``, or None where the generic decoder must decide."""
+        found = None if self.classes is None else self.layout(data)
+        if found is None:
+            return None
+        stamp, strings, offset = found
+        objects = {path: cls() for path, cls in self.classes.items()}
+        if self.header:
+            objects['header.stamp'].sec, objects['header.stamp'].nanosec = stamp
+            objects['header'].frame_id = strings[0]
+            if self.strings > 1:
+                objects[''].child_frame_id = strings[1]
+        values = self.values.unpack_from(data, offset)
         for path, name, k, size in self.fields:
             setattr(objects[path], name, list(values[k:k + size]) if size else values[k])
         for parent, name, child in self.links:

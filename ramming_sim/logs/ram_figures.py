@@ -18,11 +18,12 @@ import os
 import matplotlib
 
 matplotlib.use('Agg')
-from matplotlib.animation import PillowWriter  # noqa: E402 - after selecting the backend
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402 - after the backend
 from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 import numpy as np  # noqa: E402
+from PIL import Image  # noqa: E402
 
 from ..core.ram import FRAME_PERIOD  # noqa: E402
 from .plots import rectangle, rotate  # noqa: E402
@@ -200,20 +201,41 @@ def gif_stride(count, max_frames=MAX_GIF_FRAMES):
 
 
 def animate(view, path, max_frames=MAX_GIF_FRAMES):
-    """Write the ram's scene every 0.1 s (strided to ``max_frames``) as a GIF at 10 frames/s."""
+    """Write the ram's scene every 0.1 s (strided to ``max_frames``) as a GIF at 10 frames/s.
+
+    Blitted: the water, the y axis and the labels are drawn once; a frame
+    restores them and draws, in their z order, only what moves: plate, floes,
+    hull, the x axis that follows the bow, the axes frame and the title (a
+    full redraw per frame spent most of its time on text that does not change).
+    """
     stride = gif_stride(len(view.frames), max_frames)
     note = '' if stride == 1 else f', one frame in {stride} ({stride}x speed)'
     fig = Figure(figsize=(10, 3.0), dpi=GIF_DPI)
+    canvas = FigureCanvasAgg(fig)
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.17, top=0.88)
     ax = fig.subplots()
     ax.set_xlabel('x from the initial ice edge [m]')
     scene = Scene(ax, view.outline)
-    writer = PillowWriter(fps=round(1.0 / FRAME_PERIOD))
-    with writer.saving(fig, path, GIF_DPI):
-        for frame in view.frames[::stride]:
-            scene.show(frame, f'Ram {view.index}: t = {frame.t_s:5.1f} s, '
-                       f'{_pitch_text(frame)}{note}')
-            writer.grab_frame()
+    moving = sorted((scene.plate, scene.floes, scene.hull, ax.xaxis, scene.title,
+                     *ax.spines.values()), key=lambda artist: artist.get_zorder())
+    for artist in moving:
+        artist.set_animated(True)
+    frames = view.frames[::stride]
+    # the equal aspect fixes the axes box at a full draw: with the window's width
+    scene.show(frames[0], '')
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    images = []
+    for frame in frames:
+        scene.show(frame, f'Ram {view.index}: t = {frame.t_s:5.1f} s, '
+                   f'{_pitch_text(frame)}{note}')
+        canvas.restore_region(background)
+        for artist in moving:
+            fig.draw_artist(artist)
+        # opaque: RGB, which Pillow turns into a better GIF palette than RGBA (as PillowWriter)
+        images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3].copy()))
+    images[0].save(path, save_all=True, append_images=images[1:],
+                   duration=round(1000 * FRAME_PERIOD), loop=0)
 
 
 def write_all(views, out_dir):

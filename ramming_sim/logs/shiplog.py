@@ -15,9 +15,9 @@ import math
 import numpy as np
 
 from ..control.autopilot import ACCELERATING
-from ..control.samples import stamp_ns
 from ..core.hull import build_hull
 from ..params import Scenario
+from .bag_columns import read_columns
 from .bag_reader import Bag, BagError
 from .scene import (
     CAMPAIGN_RECORD,
@@ -28,6 +28,11 @@ from .scene import (
 )
 
 NS = 1_000_000_000
+#: the fields the log takes of each topic (dotted paths of the ROS messages)
+_STAMP_FIELDS = ('header.stamp.sec', 'header.stamp.nanosec')
+_ODOM_FIELDS = ('pose.pose.position.x', 'pose.pose.position.z', 'pose.pose.orientation.y',
+                'pose.pose.orientation.w', 'twist.twist.linear.x', 'twist.twist.linear.z')
+_FORCE_FIELDS = ('wrench.force.x', 'wrench.force.z')
 #: visualization_msgs/Marker type of a box (the decoded messages carry no constants)
 CUBE = 1
 
@@ -48,10 +53,10 @@ class Series:
         return self.values[(self.t_ns > start_ns) & (self.t_ns <= end_ns)]
 
 
-def _series(pairs):
-    pairs = sorted(pairs)
-    return Series(np.array([p[0] for p in pairs], dtype=np.int64),
-                  np.array([p[1] for p in pairs], dtype=float))
+def _series(t_ns, values):
+    """A :class:`Series` in time order (equal times by value)."""
+    order = np.lexsort((values, t_ns))
+    return Series(np.asarray(t_ns, dtype=np.int64)[order], np.asarray(values, dtype=float)[order])
 
 
 @dataclass
@@ -108,11 +113,6 @@ def _find_namespace(bag, topics):
                    f'{", ".join(sorted(topics)) or "no topics"}); a bag of the sim is needed')
 
 
-def _bow_up(q):
-    """Core pitch (bow-up) of an orientation about y (REP 103 pitch is bow-down)."""
-    return -2.0 * math.atan2(q.y, q.w)
-
-
 def _run_ups(bag, topics):
     """Log times (ns) at which an autopilot ``.../phase`` topic became ``accelerating``."""
     name = next((n for n, t in topics.items()
@@ -127,6 +127,12 @@ def _run_ups(bag, topics):
     return times
 
 
+def _stamps(columns):
+    """ns of the Header stamps of a topic's columns."""
+    return (columns['header.stamp.sec'].astype(np.int64) * NS
+            + columns['header.stamp.nanosec'].astype(np.int64))
+
+
 def from_bag(path):
     """A :class:`ShipLog` of a bag directory or .mcap file."""
     bag = Bag(path)
@@ -135,36 +141,40 @@ def from_bag(path):
     names = {k: ns + k for k in ('odom', 'thrust', 'ice_thickness', 'ice_force',
                                  'ice_force/contact', 'ice_force/friction')}
     bag.check_ros2(names.values())
-    odom, scalars, forces = [], {'thrust': [], 'ice_thickness': []}, {}
-    topic_of = {v: k for k, v in names.items()}
-    for topic, log_time, msg in bag.decoded(list(names.values())):
-        key = topic_of[topic]
-        if key == 'odom':
-            stamp = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
-            p, q, v = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist.linear
-            a = _bow_up(q)
-            odom.append((stamp, p.x, p.z, a, math.cos(a) * v.x - math.sin(a) * v.z))
-        elif key in scalars:
-            scalars[key].append((log_time, msg.data))
-        else:
-            stamp = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
-            forces.setdefault(key, []).append((stamp, msg.wrench.force.x, msg.wrench.force.z))
-    if not odom:
+    fields = {names['odom']: _STAMP_FIELDS + _ODOM_FIELDS,
+              names['thrust']: ('data',), names['ice_thickness']: ('data',)}
+    fields.update({names[k]: _STAMP_FIELDS + _FORCE_FIELDS
+                   for k in ('ice_force', 'ice_force/contact', 'ice_force/friction')})
+    read = read_columns(bag, fields)
+    columns = {key: read[topic] for key, topic in names.items()}
+    odom = columns['odom']
+    if not len(odom['log_time']):
         raise BagError(f'{bag.path}: no {names["odom"]} messages')
-    odom.sort()
-    t_ns, x, z, pitch, vx = (np.array(c) for c in zip(*odom))
+    # core pitch is bow-up (REP 103's is bow-down); vx along the ship's x axis
+    pitch = -2.0 * np.arctan2(odom['pose.pose.orientation.y'], odom['pose.pose.orientation.w'])
+    vx = (np.cos(pitch) * odom['twist.twist.linear.x']
+          - np.sin(pitch) * odom['twist.twist.linear.z'])
+    x, z = odom['pose.pose.position.x'], odom['pose.pose.position.z']
+    t_ns = _stamps(odom)
+    order = np.lexsort((vx, pitch, z, x, t_ns))
+    t_ns, x, z, pitch, vx = (a[order] for a in (t_ns, x, z, pitch, vx))
+    load = columns['ice_force']
     touching = None
-    if 'ice_force' in forces:
-        loaded = {s for s, fx, fz in forces['ice_force'] if fx != 0.0 or fz != 0.0}
-        touching = np.array([s in loaded for s in t_ns.tolist()])
+    if len(load['log_time']):
+        loaded = _stamps(load)[(load['wrench.force.x'] != 0.0) | (load['wrench.force.z'] != 0.0)]
+        touching = np.isin(t_ns, loaded)
     record = bag.metadata.get(SCENARIO_RECORD)
     hull = hull_from_record(record) if record else {}
     campaign = bag.metadata.get(CAMPAIGN_RECORD)
     return ShipLog(
-        t_ns=t_ns.astype(np.int64), x=x, z=z, pitch=pitch, vx=vx, speed=np.abs(vx),
-        thrust=_series(scalars['thrust']), thickness=_series(scalars['ice_thickness']),
-        contact_fx=_series([f[:2] for f in forces.get('ice_force/contact', [])]),
-        friction_fx=_series([f[:2] for f in forces.get('ice_force/friction', [])]),
+        t_ns=t_ns, x=x, z=z, pitch=pitch, vx=vx, speed=np.abs(vx),
+        thrust=_series(columns['thrust']['log_time'], columns['thrust']['data']),
+        thickness=_series(columns['ice_thickness']['log_time'],
+                          columns['ice_thickness']['data']),
+        contact_fx=_series(_stamps(columns['ice_force/contact']),
+                           columns['ice_force/contact']['wrench.force.x']),
+        friction_fx=_series(_stamps(columns['ice_force/friction']),
+                            columns['ice_force/friction']['wrench.force.x']),
         touching=touching,
         scenario=scenario_from_record(record) if record else Scenario(),
         stem=tuple(hull['stem_waterline']) if 'stem_waterline' in hull else None,
