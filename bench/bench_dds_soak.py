@@ -53,7 +53,7 @@ from ramming_sim.cli.demo import (  # noqa: E402
     demo_environment,
     start_all,
 )
-from ramming_sim.control.autopilot import RamSummary  # noqa: E402
+from ramming_sim.ros import ram_result  # noqa: E402
 
 NAMES = ('sim', 'autopilot', 'recorder')
 THICKNESS = 4.0             # m, the demo's
@@ -197,13 +197,15 @@ def memory(samples):
 
 def read_bag(bag, goal_s):
     """Figures of the bag's odom and phases, every message decoded by rosbags."""
-    stamps, phases = [], []
+    stamps, phases, results = [], [], []
 
     def visit(topic, log_time, msg):
         if topic == '/odom':
             stamps.append(msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec)
         elif topic == '/autopilot/phase':
             phases.append(msg.data)
+        elif topic == f'/{ram_result.TOPIC}':
+            results.append(ram_result.summary(msg))
 
     counts = read_with_rosbags(bag, visit)
     stamps.sort()
@@ -228,13 +230,13 @@ def read_bag(bag, goal_s):
         'odom_gaps': sum(1 for g in gaps if g > PERIOD_NS + GAP_TOLERANCE_NS),
         'rams': sum(1 for a, b in zip(phases, phases[1:]) if a == 'ramming' and b != a),
         'phases': len(phases),
+        'ram_results': results,
     }
 
 
-def autopilot_figures(log):
-    text = log.read_text(errors='replace')
-    summaries = [s for s in map(RamSummary.parse, text.splitlines()) if s is not None]
-    stop = _AUTOPILOT_STOP.search(text)
+def autopilot_figures(log, summaries):
+    """The autopilot's rams (its recorded ``autopilot/ram`` results) and its stop line."""
+    stop = _AUTOPILOT_STOP.search(log.read_text(errors='replace'))
     return {'rams_logged': len(summaries),
             'timed_out': sum(s.timed_out for s in summaries),
             'impact_speeds': [round(s.impact_speed, 3) for s in summaries],
@@ -370,7 +372,8 @@ def run(args, env, run_dir):
     return {'minutes': args.minutes, **soaked,
             'real_time_factor': soaked['simulated_s'] / soaked['wall_s'],
             'real_time_factor_set': args.real_time_factor, 'bag': bag,
-            'autopilot': autopilot_figures(processes.children['autopilot'].log),
+            'autopilot': autopilot_figures(processes.children['autopilot'].log,
+                                           bag.pop('ram_results')),
             'rss_mb': memory(samples), 'rss_samples': len(samples), 'exit_codes': codes,
             'recorder_drain_s': round(drained, 1), 'load_start': load_start,
             'load_end': load_end}

@@ -61,14 +61,25 @@ def test_pairer_joins_by_stamp_and_counts_losses():
     assert pairer.dropped == 1 and pairer.missed == 1
 
 
-def test_summary_line_round_trips():
-    summary = RamSummary(index=2, rams=3, arrival_point=100.25, penetration=45.5,
+def test_summary_round_trips_through_its_ram_message():
+    """The autopilot's ``autopilot/ram`` DiagnosticStatus holds the summary exactly."""
+    from diagnostic_msgs.msg import DiagnosticStatus
+    from rclpy.serialization import deserialize_message, serialize_message
+
+    from ramming_sim.ros import ram_result
+    summary = RamSummary(index=2, rams=3, arrival_point=100.25 + 1e-13, penetration=45.5,
                          max_pitch_deg=4.3, impact_speed=4.98, start_time=401.93,
                          duration=24.06, timed_out=True)
-    assert RamSummary.parse('[INFO] [1.0] [autopilot]: ' + summary.line()) == summary
     first = RamSummary(1, 0, 54.4, None, 4.3, 5.0, 200.0, 25.0, False)
-    assert RamSummary.parse(first.line()) == first
-    assert RamSummary.parse('progress: ram 2 of 3') is None
+    for each in (summary, first):
+        msg = deserialize_message(serialize_message(ram_result.status(each)), DiagnosticStatus)
+        assert ram_result.summary(msg) == each
+        assert msg.name == 'ram' and msg.message == each.line()
+        assert msg.level == (DiagnosticStatus.WARN if each.timed_out else DiagnosticStatus.OK)
+    assert dict(first.values())['penetration_m'] == ''
+    assert dict(summary.values())['timed_out'] == 'true'
+    with pytest.raises(ValueError, match="'duration_s'"):
+        RamSummary.from_values(kv for kv in summary.values() if kv[0] != 'duration_s')
 
 
 def _drive(pilot, sim, limit=900.0):

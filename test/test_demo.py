@@ -22,7 +22,6 @@ from independent_readers import decode_with_mcap_ros2, read_with_rosbags
 import numpy as np
 import pytest
 
-from ramming_sim.control.autopilot import RamSummary
 from ramming_sim.core import Simulator
 from ramming_sim.logs import report
 from ramming_sim.logs.offline import absolute
@@ -107,9 +106,9 @@ def log(demo):
 
 
 @pytest.fixture(scope='module')
-def summaries(demo):
-    lines = (demo[2] / 'autopilot.log').read_text().splitlines()
-    return [s for s in map(RamSummary.parse, lines) if s is not None]
+def summaries(demo, log):
+    """The autopilot's result of each ram, as the bag recorded its ``autopilot/ram``."""
+    return report.autopilot_rams(log)
 
 
 def test_demo_writes_the_run_directory_and_prints_the_table(demo):
@@ -121,6 +120,17 @@ def test_demo_writes_the_run_directory_and_prints_the_table(demo):
     assert 'penetration [m]' in output and 'real-time factor' in output
     assert re.search(rf'ram {RAMS} of {RAMS}', output)
     assert (run_dir / 'table.txt').read_text() in output
+
+
+def test_the_demo_prints_and_the_autopilot_logs_each_recorded_ram_result(demo, summaries):
+    """Each result on ``autopilot/ram``: in the autopilot's log and in the demo's output."""
+    _, output, run_dir = demo
+    log_text = (run_dir / 'autopilot.log').read_text()
+    assert len(summaries) == RAMS
+    assert [s.index for s in summaries] == list(range(1, RAMS + 1))
+    for summary in summaries:
+        assert log_text.count(f']: {summary.line()}\n') == 1, summary.line()
+        assert output.count(summary.line()) == 1, summary.line()
 
 
 def test_at_least_three_rams_near_five_metres_per_second(summaries, log):
@@ -154,7 +164,8 @@ def test_live_bag_read_by_rosbags_and_mcap_ros2_has_every_topic_at_its_rate(demo
             stamps.append(timestamp)
 
     counts = read_with_rosbags(bag, visit)
-    assert set(counts) == set(rates) | {'/thrust_cmd', '/autopilot/phase'}
+    assert set(counts) == set(rates) | {'/thrust_cmd', '/autopilot/phase', '/autopilot/ram'}
+    assert counts['/autopilot/ram'] == RAMS
     span = (stamps[-1] - stamps[0]) * 1e-9
     for topic, rate in rates.items():
         expected = span * rate

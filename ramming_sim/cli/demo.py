@@ -14,9 +14,7 @@ whole process group) before it returns; if the demo itself is killed, they
 get SIGTERM (the recorder finalises its bag).
 """
 
-from contextlib import redirect_stdout
 from dataclasses import dataclass
-import io
 import os
 from pathlib import Path
 import signal
@@ -24,7 +22,7 @@ import subprocess
 import sys
 import time
 
-from ..control.autopilot import AutopilotSettings, RamSummary
+from ..control.autopilot import AutopilotSettings
 from ..nodes.stoppable import PARENT_VARIABLE
 from ..ros_env import ensure_ament_prefix
 
@@ -43,7 +41,9 @@ SETTLE_TIME = 0.5
 DRAIN_TIME = 2.0
 STOP_TIMEOUT = 30.0     # s wall for a process to exit after SIGINT
 POLL_PERIOD = 0.2       # s wall
-PROGRESS = 'progress: '
+#: s wall the demo still listens after the autopilot exits, for its last result in flight
+RESULTS_TIME = 0.5
+PROGRESS_PERIOD = 2.0   # s wall between progress lines
 
 
 class DemoError(RuntimeError):
@@ -168,6 +168,28 @@ class Graph:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self.client = self.node.create_client(SetParameters, '/ramming_sim/set_parameters')
+        self._follow()
+
+    def _follow(self):
+        """Take the autopilot's ram results and phase and the sim's time, from the start on."""
+        from diagnostic_msgs.msg import DiagnosticStatus
+        from rosgraph_msgs.msg import Clock
+        from std_msgs.msg import String
+
+        from ..ros import ram_result
+        from ..ros.topics import CLOCK_QOS, Qos
+        self.results, self.phase, self.sim_time = [], '', 0.0
+
+        def on_clock(msg):
+            self.sim_time = msg.clock.sec + msg.clock.nanosec * 1e-9
+
+        self.node.create_subscription(
+            DiagnosticStatus, f'/{ram_result.TOPIC}',
+            lambda msg: self.results.append(ram_result.summary(msg)), ram_result.QOS.profile())
+        self.node.create_subscription(String, '/autopilot/phase',
+                                      lambda msg: setattr(self, 'phase', msg.data),
+                                      Qos(transient_local=True, depth=1).profile())
+        self.node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS.profile())
 
     def close(self):
         import rclpy
@@ -237,50 +259,44 @@ def finish(processes, graph):
     processes.stop('sim')
 
 
-class LogFollower:
-    """New complete lines of a growing log file."""
+def follow_autopilot(processes, graph, rams, timeout):
+    """Show progress and each ram's result until the autopilot exits; the results.
 
-    def __init__(self, path):
-        self.path = path
-        self.offset = 0
-        self.partial = ''
-
-    def lines(self):
-        with open(self.path, encoding='utf-8', errors='replace') as stream:
-            stream.seek(self.offset)
-            text = self.partial + stream.read()
-            self.offset = stream.tell()
-        *complete, self.partial = text.split('\n')
-        return complete
-
-
-def follow_autopilot(processes, timeout):
-    """Show progress and summaries until the autopilot exits; the summaries."""
+    The results are the autopilot's own (its ``autopilot/ram`` topic), the
+    progress the demo's: ram, phase, the sim's time and the real-time factor
+    every PROGRESS_PERIOD s of wall time.
+    """
+    from ..control.supervision import RateMeter
     autopilot = processes.children['autopilot']
-    follower = LogFollower(autopilot.log)
-    summaries = []
-    end = time.monotonic() + timeout
+    meter, printed = RateMeter(), 0
+    next_progress = time.monotonic()
+    end = next_progress + timeout
     tty = sys.stdout.isatty()
-    while True:
-        for line in follower.lines():
-            summary = RamSummary.parse(line)
-            if summary is not None:
-                summaries.append(summary)
-                print(('\n' if tty else '') + summary.line(), flush=True)
-            elif PROGRESS in line:
-                text = line.split(PROGRESS, 1)[1]
-                print(f'\r{text:<78}' if tty else text, end='' if tty else '\n', flush=True)
+    exited_at = None
+    while exited_at is None or time.monotonic() < exited_at + RESULTS_TIME:
+        graph.executor.spin_once(timeout_sec=POLL_PERIOD)
+        for summary in graph.results[printed:]:
+            print(('\n' if tty else '') + summary.line(), flush=True)
+        printed = len(graph.results)
+        wall = time.monotonic()
+        if wall >= next_progress and exited_at is None:
+            next_progress = wall + PROGRESS_PERIOD
+            text = (f'ram {min(printed + 1, rams)} of {rams}, {graph.phase or "starting"}, '
+                    f'simulated time {graph.sim_time:.1f} s, real-time factor '
+                    f'{meter.measure(wall, graph.sim_time):.1f}')
+            print(f'\r{text:<78}' if tty else text, end='' if tty else '\n', flush=True)
         code = autopilot.process.poll()
-        if code is not None:
+        if code is not None and exited_at is None:
             if tty:
                 print()
             if code != 0:
                 raise DemoError(f'autopilot exited with code {code}; see {autopilot.log}')
-            return summaries
-        processes.check_running(('sim', 'recorder'))
-        if time.monotonic() > end:
-            raise DemoError(f'the rams did not finish within {timeout:g} s of wall time')
-        time.sleep(POLL_PERIOD)
+            exited_at = wall        # its last results may still be on their way
+        elif code is None:
+            processes.check_running(('sim', 'recorder'))
+            if wall > end:
+                raise DemoError(f'the rams did not finish within {timeout:g} s of wall time')
+    return graph.results
 
 
 def write_report(run_dir, bag):
@@ -289,30 +305,30 @@ def write_report(run_dir, bag):
     What ``ramming-sim export`` and ``ramming-sim report --out run_dir`` write,
     from one reading of the bag (decoding it is most of their cost).
     """
+    from ..logs import report
     from ..logs.monitoring import write_csv
-    from ..logs.report import load
     from ..params import ParameterError
     from ..user_error import UserError
-    from . import report as report_command
     refusals = (ParameterError, UserError, OSError)
     try:
-        log = load(str(bag))
+        log = report.load(str(bag))
         if log.bag.damage:
             print(f'ramming-sim export: warning: {log.bag.damage}', file=sys.stderr)
         with open(run_dir / 'monitoring.csv', 'w', newline='', encoding='utf-8') as stream:
             write_csv(log, stream)
     except refusals as error:
         raise DemoError(f'export of the bag failed: {error}') from None
-    text, failure = io.StringIO(), None
-    with redirect_stdout(text):
-        try:
-            report_command.write(log, str(bag), str(run_dir))
-        except refusals as error:
-            failure = error
-    (run_dir / 'table.txt').write_text(text.getvalue(), encoding='utf-8')
-    if failure is not None:
-        raise DemoError(f'report of the bag failed: {failure}')
-    return text.getvalue()
+    ram_list = report.rams(log)
+    if not ram_list:
+        raise DemoError(f'report of the bag failed: {bag}: no completed ram in the log')
+    lines = report.table(log, ram_list)
+    try:
+        paths = report.figures(log, ram_list, str(run_dir))
+    except refusals as error:
+        raise DemoError(f'report of the bag failed: {error}') from None
+    text = '\n'.join(lines + [''] + [f'wrote {path}' for path in paths]) + '\n'
+    (run_dir / 'table.txt').write_text(text, encoding='utf-8')
+    return text
 
 
 def _interrupt(number, frame):
@@ -342,7 +358,7 @@ def run(args):
         processes.start('recorder', ['-p', f'output:={bag}'])
         graph = Graph()
         start_all(processes, graph, args)
-        follow_autopilot(processes, args.timeout)
+        follow_autopilot(processes, graph, args.rams, args.timeout)
         finish(processes, graph)
         table = write_report(run_dir, bag)
     except DemoError as error:

@@ -14,7 +14,7 @@ as it is readable, with a warning.
 import os
 import sys
 
-from ..logs import plots, report
+from ..logs import report
 from ..user_error import UserError
 from .outputs import writable_dir
 
@@ -34,8 +34,8 @@ def run(args):
 def write(log, name, out=None, measured=False):
     """The report of ``log`` (a loaded ShipLog, read from path ``name``): print it, write DIR.
 
-    :func:`run` reads the log; ``ramming-sim demo``, which has it loaded for
-    the export already, calls this directly.
+    :func:`run` reads the log. ``ramming-sim demo`` calls the same
+    :mod:`ramming_sim.logs.report` functions on the log it loaded for the export.
     """
     damage = log.bag.damage if log.bag is not None else None
     ram_list = report.rams(log)
@@ -46,19 +46,10 @@ def write(log, name, out=None, measured=False):
     writable_dir(out, '--out')
     if damage:
         print(f'ramming-sim report: warning: {damage}', file=sys.stderr)
-    print('\n'.join(report.ram_lines(ram_list, log)))
-    print()
     measured = report.read_measured() if measured else None
-    print('\n'.join(report.band_lines(report.bands(ram_list), measured)))
-    paths = list(plots.write_all(log, ram_list, out).values()) + ram_paths(log, ram_list, out)
+    print('\n'.join(report.table(log, ram_list, measured)))
+    paths = report.figures(log, ram_list, out)
     print()
     for path in paths:
         print(f'wrote {path}')
     return 0
-
-
-def ram_paths(log, ram_list, out):
-    """Write each ram's figures of a bag (a CSV has no ice loads or scenes: none); the paths."""
-    from ..logs import ram_figures
-    from ..logs.ram_view import log_views
-    return ram_figures.write_all(log_views(log, ram_list), out)

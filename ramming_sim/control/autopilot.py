@@ -27,7 +27,6 @@ difference of consecutive arrival points, exactly as in the campaign.
 
 from dataclasses import dataclass
 import math
-import re
 
 from ..params import SimParams
 
@@ -84,27 +83,37 @@ class RamSummary:
                 f'{self.impact_speed:.3f} m/s, start {self.start_time:.2f} s, duration '
                 f'{self.duration:.2f} s{flag}')
 
+    def values(self):
+        """(key, text) pairs of every field, units in the keys: :meth:`from_values` reads them.
+
+        Floats in ``repr`` (they read back exactly), the penetration of a
+        first ram '' (it has none), booleans 'true' or 'false'.
+        """
+        pen = '' if self.penetration is None else repr(self.penetration)
+        return (('index', str(self.index)), ('rams', str(self.rams)),
+                ('arrival_point_m', repr(self.arrival_point)), ('penetration_m', pen),
+                ('max_pitch_deg', repr(self.max_pitch_deg)),
+                ('impact_speed_m_s', repr(self.impact_speed)),
+                ('start_time_s', repr(self.start_time)), ('duration_s', repr(self.duration)),
+                ('timed_out', 'true' if self.timed_out else 'false'))
+
     @classmethod
-    def parse(cls, text):
-        """The summary in a log line, or None if the line holds none."""
-        match = _LINE.search(text)
-        if match is None:
-            return None
-        g = match.groupdict()
-        return cls(index=int(g['index']), rams=int(g['rams'] or 0),
-                   arrival_point=float(g['arrival']),
-                   penetration=None if g['pen'] == '-' else float(g['pen']),
-                   max_pitch_deg=float(g['pitch']), impact_speed=float(g['impact']),
-                   start_time=float(g['start']), duration=float(g['duration']),
-                   timed_out=g['flag'] is not None)
-
-
-_NUMBER = r'-?[0-9.]+(?:e[-+]?[0-9]+)?|nan|-?inf'
-_LINE = re.compile(
-    rf'ram (?P<index>\d+)(?:/(?P<rams>\d+))?: arrival (?P<arrival>{_NUMBER}) m, penetration '
-    rf'(?P<pen>-|{_NUMBER}) m, max pitch (?P<pitch>{_NUMBER}) deg, impact speed '
-    rf'(?P<impact>{_NUMBER}) m/s, start (?P<start>{_NUMBER}) s, duration '
-    rf'(?P<duration>{_NUMBER}) s(?P<flag> \(timed out\))?')
+    def from_values(cls, pairs):
+        """The summary of :meth:`values` pairs; ValueError naming a key missing or unreadable."""
+        found = dict(pairs)
+        try:
+            pen = found['penetration_m']
+            return cls(index=int(found['index']), rams=int(found['rams']),
+                       arrival_point=float(found['arrival_point_m']),
+                       penetration=None if pen == '' else float(pen),
+                       max_pitch_deg=float(found['max_pitch_deg']),
+                       impact_speed=float(found['impact_speed_m_s']),
+                       start_time=float(found['start_time_s']),
+                       duration=float(found['duration_s']),
+                       timed_out={'true': True, 'false': False}[found['timed_out']])
+        except KeyError as error:
+            raise ValueError(f'a ram summary without {error.args[0]!r} or with an unreadable '
+                             'one') from None
 
 
 class _Ram:

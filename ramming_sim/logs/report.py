@@ -215,6 +215,34 @@ def band_lines(simulated, measured=None):
     return lines
 
 
+def table(log, ram_list, measured=None):
+    """The report's text as lines: the per-ram table, a blank line, Table 3 per band."""
+    return ram_lines(ram_list, log) + [''] + band_lines(bands(ram_list), measured)
+
+
+def figures(log, ram_list, out):
+    """Write the run's figures into ``out`` and, for a bag, each ram's (Figs. 6-8, GIF); paths."""
+    from . import plots, ram_figures
+    from .ram_view import log_views
+    return (list(plots.write_all(log, ram_list, out).values())
+            + ram_figures.write_all(log_views(log, ram_list), out))
+
+
+def autopilot_rams(log):
+    """The autopilot's :class:`RamSummary` of each ram, as its ``autopilot/ram`` topic recorded.
+
+    [] for a log without that topic (a CSV, an offline campaign's bag).
+    """
+    from ..ros import ram_result
+    if log.bag is None:
+        return []
+    topic = next((name for name, t in log.bag.topics().items()
+                  if name.endswith(ram_result.TOPIC) and t.type_name == ram_result.TYPE_NAME),
+                 None)
+    return [] if topic is None else [ram_result.summary(msg)
+                                     for _, _, msg in log.bag.decoded([topic])]
+
+
 def load(path):
     """A ShipLog of a monitoring CSV (``*.csv``) or of a bag (directory or .mcap)."""
     from .monitoring import read_csv

@@ -3,6 +3,7 @@
 import math
 import time
 
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
@@ -18,6 +19,7 @@ from ..control.supervision import RateMeter, Watchdog
 from ..core import ram  # noqa: F401
 from ..node_settings import Setting
 from ..params import Limit
+from ..ros import ram_result
 from ..ros.node_params import CheckedParameters, declare_settings
 from ..ros.topics import Qos
 from .autopilot import NODE_NAME, PARAMETERS
@@ -64,6 +66,7 @@ class AutopilotNode(CheckedParameters, Node):
         self.next_progress = time.monotonic()
         self.thrust_pub = self.create_publisher(Float64, 'thrust_cmd', 10)
         self.phase_pub = self.create_publisher(String, '~/phase', PHASE_QOS)
+        self.ram_pub = self.create_publisher(DiagnosticStatus, '~/ram', ram_result.QOS.profile())
         self.create_subscription(Odometry, 'odom', self._on_odom, SAMPLE_QOS)
         self.create_subscription(WrenchStamped, 'ice_force', self._on_ice, SAMPLE_QOS)
         self.phase_pub.publish(String(data=self.pilot.phase))
@@ -124,6 +127,7 @@ class AutopilotNode(CheckedParameters, Node):
                 self.first_time = sample.time
             self.sim_time = sample.time
             if summary is not None:
+                self.ram_pub.publish(ram_result.status(summary))
                 self.get_logger().info(summary.line())
             if self.pilot.phase != phase:
                 self.phase_pub.publish(String(data=self.pilot.phase))

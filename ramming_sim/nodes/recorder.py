@@ -62,7 +62,8 @@ TIME_BASE = '/odom'
 UNKNOWN_NODE = ('_NODE_NAME_UNKNOWN_', '_NODE_NAMESPACE_UNKNOWN_')
 #: relative, as the autopilot names them: resolved in the recorder's namespace
 AUTOPILOT_TOPICS = (('thrust_cmd', 'std_msgs/msg/Float64', False),
-                    ('autopilot/phase', 'std_msgs/msg/String', True))   # transient local
+                    ('autopilot/phase', 'std_msgs/msg/String', True),   # transient local
+                    ('autopilot/ram', 'diagnostic_msgs/msg/DiagnosticStatus', True))
 _STAMP_FIRST = ('std_msgs/Header', 'builtin_interfaces/Time')
 
 
