@@ -119,8 +119,7 @@ def test_two_namespaced_ships_on_one_domain_keep_to_their_own_bags_at_full_rate(
         counts = read_with_rosbags(tmp_path / ns[1:], lambda topic, log_time, msg: got.setdefault(
             topic, []).append((log_time, msg)))
         expected = {absolute(t.name, ns) for t in topic_table() if t.name != '/clock'}
-        assert set(counts) == expected | {f'{ns}/thrust_cmd', f'{ns}/autopilot/phase',
-                                          f'{ns}/autopilot/ram'}, ns
+        assert set(counts) == expected | {f'{ns}/thrust_cmd', f'{ns}/autopilot/phase'}, ns
         # full rate: every period from the first odom to the last, across the whole span
         odom = {log_time: msg.pose.pose.position.x for log_time, msg in got[f'{ns}/odom']}
         assert all(log_time == _stamp_ns(msg) for log_time, msg in got[f'{ns}/odom'])
