@@ -117,21 +117,23 @@ class RamSummary:
 
 
 class _Ram:
-    """Running measurements of the ram in progress."""
+    """The ram in progress: the core's ledger of its quantities and its end rule.
+
+    The autopilot cannot tell the plate from a floe, so every touch is the
+    plate's to the ledger: its impact speed is vx at the ram's first sample.
+    """
 
     def __init__(self, settings, sample):
+        from ..core.ledger import RamLedger
         from ..core.ram import RamEnd
         self.end = RamEnd(speed=settings.stop_speed, duration=settings.stop_duration,
                           time_limit=settings.ram_time_limit,
                           stuck_duration=_SIM_DEFAULTS.ram_stuck_duration,
                           start_time=sample.time)
-        self.arrival = -math.inf
-        self.max_pitch = -math.inf
-        self.impact = sample.vx
+        self.ledger = RamLedger(sample.time)
 
     def update(self, sample, bow):
-        self.arrival = max(self.arrival, bow)
-        self.max_pitch = max(self.max_pitch, sample.pitch_up)
+        self.ledger.update(sample.time, bow, sample.pitch_up, sample.vx, sample.touching, False)
         return self.end.update(sample.time, sample.vx, sample.touching)
 
 
@@ -181,17 +183,17 @@ class Autopilot:
         return None
 
     def _finish(self, sample):
-        ram = self._ram
+        ram, ledger = self._ram, self._ram.ledger
         self._ram = None
         self.rams_done += 1
         summary = RamSummary(
-            index=self.rams_done, rams=self.settings.rams, arrival_point=ram.arrival,
+            index=self.rams_done, rams=self.settings.rams, arrival_point=ledger.arrival,
             penetration=(None if self.previous_arrival is None
-                         else ram.arrival - self.previous_arrival),
-            max_pitch_deg=math.degrees(ram.max_pitch), impact_speed=ram.impact,
+                         else ledger.arrival - self.previous_arrival),
+            max_pitch_deg=math.degrees(ledger.max_pitch), impact_speed=ledger.impact_speed,
             start_time=ram.end.start_time, duration=sample.time - ram.end.start_time,
             timed_out=ram.end.timed_out)
-        self.previous_arrival = self.reference = ram.arrival
+        self.previous_arrival = self.reference = ledger.arrival
         if self.settings.rams and self.rams_done >= self.settings.rams:
             self.phase = DONE
             self.thrust = 0.0

@@ -16,7 +16,9 @@ Where rams start, by what the log holds:
   after the previous end; a CSV has no ice loads, so every sample counts as
   in contact.
 
-Arrival point = furthest bow x in the ram; penetration(n) = arrival(n) -
+Arrival point (the furthest bow x) and maximum pitch are the core's
+:class:`~ramming_sim.core.ledger.RamLedger`'s over the ram's samples, as the
+campaign and the autopilot measure them; penetration(n) = arrival(n) -
 arrival(n-1). A ram's ice thickness is the median of the positive readings of
 the electromagnetic sensor in it; if the sensor saw no ice (in 2D the sensor
 behind the stem looks at the open channel), the plate thickness of the
@@ -31,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from ..control.autopilot import AutopilotSettings, starts_ram
+from ..core.ledger import RamLedger
 from ..core.ram import SAMPLE_PERIOD, RamEnd
 from .monitoring import KNOT
 from .shiplog import NS
@@ -131,6 +134,21 @@ def _max(values, scale=1.0):
     return float(np.max(values)) * scale if len(values) else math.nan
 
 
+def _ledger(log, bow, first, last):
+    """The core's :class:`RamLedger` fed with samples ``first`` to ``last`` of the log.
+
+    Only the ship's quantities: a log does not say what touches the ship
+    (:mod:`ramming_sim.logs.ram_view` derives the events).
+    """
+    ledger = RamLedger(log.t_ns[first] / NS)
+    touching = log.touching
+    for i in range(first, last + 1):
+        touch = True if touching is None else bool(touching[i])
+        ledger.update(log.t_ns[i] / NS, float(bow[i]), float(log.pitch[i]), float(log.vx[i]),
+                      touch, False)
+    return ledger
+
+
 def rams(log):
     """The :class:`Ram` list of a :class:`~ramming_sim.logs.shiplog.ShipLog`."""
     bow = log.bow_x()
@@ -139,13 +157,14 @@ def rams(log):
     for index, (first, last, timed_out) in enumerate(split(log), start=1):
         start_ns = int(log.t_ns[first - 1]) if first > 0 else int(log.t_ns[0]) - SAMPLE_NS
         end_ns = int(log.t_ns[last])
-        arrival = float(np.max(bow[first:last + 1]))
+        ledger = _ledger(log, bow, first, last)
+        arrival = ledger.arrival
         readings = log.thickness.between(start_ns, end_ns)
         readings = readings[readings > 0.0]
         out.append(Ram(
             index=index, first=first, last=last, start_ns=start_ns, arrival=arrival,
             penetration=math.nan if previous is None else arrival - previous,
-            max_pitch_deg=math.degrees(float(np.max(log.pitch[first:last + 1]))),
+            max_pitch_deg=math.degrees(ledger.max_pitch),
             max_speed_kt=float(np.max(log.speed[first:last + 1])) / KNOT,
             max_thrust_kn=_max(log.thrust.between(start_ns, end_ns), 1e-3),
             thickness=float(np.median(readings)) if len(readings) else log.plate_thickness,
