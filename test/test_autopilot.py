@@ -20,8 +20,9 @@ from ramming_sim.control.autopilot import (
 )
 from ramming_sim.control.samples import SamplePairer, ShipSample, odom_vx, rep103_pitch
 from ramming_sim.core import Simulator
+from ramming_sim.core.hull import bow_x
 from ramming_sim.core.model import SHIP, build_model
-from ramming_sim.core.ram import RamEnd, bow_x
+from ramming_sim.core.ram import RamEnd
 from ramming_sim.params import Scenario
 from ramming_sim.ros import messages
 

@@ -27,7 +27,8 @@ from ramming_sim.batch.validation_figures import figure
 from ramming_sim.cli.main import build_parser, main
 from ramming_sim.cli.scenario_args import NODE_SETTINGS
 from ramming_sim.cli.validate import CSV_FIELDS, CSV_FILE, JSON_FILE
-from ramming_sim.core.ram import bow_x, run_ram
+from ramming_sim.core.hull import bow_x
+from ramming_sim.core.ram import run_ram
 from ramming_sim.core.simulator import Simulator
 from ramming_sim.logs.monitoring import KNOT
 from ramming_sim.logs.report import Band, read_measured

@@ -96,10 +96,15 @@ PYTHON_DIR = Path('lib', f'python{sys.version_info[0]}.{sys.version_info[1]}', '
 
 
 def campaign(prefix, env=(), wrap=()):
-    """``ramming-sim campaign`` of one ram from the install at ``prefix``; (result, stderr)."""
+    """``ramming-sim campaign`` of one ram from the install at ``prefix``; (result, stderr).
+
+    The ram is cut at 5 s simulated: what is tested is where the kernels come
+    from, and the default ram (105 s, 9 floes) took seconds per run.
+    """
     prefix = Path(prefix)
     command = [*wrap, sys.executable, '-m', 'ramming_sim.cli.main', 'campaign', '--rams', '1',
-               '--json', '--config', str(prefix / 'share/ramming_sim/config/shirase_ii.yaml')]
+               '--sim-ram-time-limit', '5', '--json',
+               '--config', str(prefix / 'share/ramming_sim/config/shirase_ii.yaml')]
     environment = {k: v for k, v in os.environ.items() if k != 'NUMBA_CACHE_DIR'}
     environment.update(PYTHONPATH=str(prefix / PYTHON_DIR), **dict(env))
     # not in the checkout, which -m would import instead of the install

@@ -167,7 +167,7 @@ class Autopilot:
     def update(self, sample):
         """Take one sample; returns the :class:`RamSummary` of a ram that just ended, or None."""
         # imported here: importing the core loads numba, which the node's --help does not need
-        from ..core.ram import bow_x
+        from ..core.hull import bow_x
         s = self.settings
         bow = bow_x((sample.x, 0.0, sample.pitch_up), s.bow_offset)
         if self.phase == BACKING:

@@ -43,6 +43,17 @@ class HullGeometry:
     immersed_area: float       # m^2, profile area below the design waterline
 
 
+def bow_x(pose, stem):
+    """World x of the body-frame point ``stem`` (x, z; the stem at the design waterline
+    for the arrival point) for a pose (x, z, bow-up pitch), scalars or arrays alike.
+
+    The one definition of where the bow is: the campaign, the autopilot, the
+    report and the sim all measure arrival points with it.
+    """
+    x, _, pitch = pose
+    return x + np.cos(pitch) * stem[0] - np.sin(pitch) * stem[1]
+
+
 def profile_vertices(ship):
     """Closed hull profile in the hull frame, counter-clockwise, starting at the stern top.
 

@@ -8,6 +8,7 @@ x-velocity of the centre of gravity and whether ice touches the ship.
 from dataclasses import dataclass, field
 import math
 
+from .hull import bow_x
 from .ledger import RamLedger
 from .simulator import Simulator
 
@@ -67,12 +68,6 @@ class RamEnd:
         if not holds:
             return math.nan
         return time if math.isnan(since) else since
-
-
-def bow_x(pose, stem):
-    """World x of the body-frame point ``stem`` for a pose (x, z, bow-up pitch)."""
-    x, _, pitch = pose
-    return x + math.cos(pitch) * stem[0] - math.sin(pitch) * stem[1]
 
 
 @dataclass

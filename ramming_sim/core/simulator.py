@@ -14,6 +14,7 @@ import numpy as np
 
 from .births import retire, spawn_floe
 from .compiled import entry_point
+from .hull import bow_x
 from .model import (
     N_OUT,
     OUT_CONTACT_M,
@@ -270,9 +271,7 @@ class Simulator:
     @property
     def bow_x(self):
         """World x of the stem at the design waterline (the 'bow' of the arrival point)."""
-        x, z, pitch = self.ship_pose
-        bx, bz = self.hull.stem_waterline
-        return x + math.cos(pitch) * bx - math.sin(pitch) * bz
+        return float(bow_x(self.ship_pose, self.hull.stem_waterline))
 
     @property
     def plate_edge(self):

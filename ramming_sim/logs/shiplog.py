@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from ..control.autopilot import ACCELERATING
-from ..core.hull import build_hull
+from ..core.hull import bow_x, build_hull
 from ..params import Scenario
 from .bag_columns import read_columns
 from .bag_reader import Bag, BagError
@@ -94,8 +94,7 @@ class ShipLog:
 
     def bow_x(self):
         """World x of the bow point at every sample (the arrival-point definition)."""
-        sx, sz = self.stem
-        return self.x + np.cos(self.pitch) * sx - np.sin(self.pitch) * sz
+        return bow_x((self.x, self.z, self.pitch), self.stem)
 
     def floes_topic(self):
         """The name of the bag's ``floes`` MarkerArray topic, or None (no bag, no topic)."""
