@@ -6,6 +6,7 @@ import time
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
+import numpy as np
 import pytest
 from std_msgs.msg import Float64
 
@@ -68,7 +69,9 @@ def test_summary_round_trips_through_its_ram_message():
     from rclpy.serialization import deserialize_message, serialize_message
 
     from ramming_sim.ros import ram_result
-    summary = RamSummary(index=2, rams=3, arrival_point=100.25 + 1e-13, penetration=45.5,
+    # numpy floats (the bow transform's) as well as Python's
+    summary = RamSummary(index=2, rams=3, arrival_point=np.float64(100.25 + 1e-13),
+                         penetration=45.5,
                          max_pitch_deg=4.3, impact_speed=4.98, start_time=401.93,
                          duration=24.06, timed_out=True)
     first = RamSummary(1, 0, 54.4, None, 4.3, 5.0, 200.0, 25.0, False)

@@ -47,7 +47,6 @@ AHEAD, ASTERN = SETTINGS.ahead_thrust, SETTINGS.astern_thrust
 #: orders must not fall before the recorder has matched it
 COMMAND_PERIOD = 0.1
 PERIOD_NS = 10_000_000      # odom every 10 ms of simulated time
-LAG_NS = 1_000_000_000      # ns simulated the watch's newest /clock may trail the sim's
 HELD = 2.0                  # s simulated the sim runs on with no autopilot, before the pause
 PILOT_PARAMS = ('backing_distance:=0.0', 'rams:=2', 'odom_timeout:=60.0',
                 f'command_period:={COMMAND_PERIOD}')
@@ -212,12 +211,15 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
         # branch was never taken: the right first order is full astern, the ram in progress
         # ended unmeasured (docs/operation.md, "A restarted autopilot").
         # The bow in the ice at the take-over is tested, not assumed: on every odom from
-        # the resumption to the sim's time when the order came (the autopilot decided on
-        # samples up to it, however long DDS took to match it to the sim), as the watch
-        # last heard it, plus LAG for how far the watch's clock may trail the sim's
-        decided_by = max(clock(first_order_wall), paused_at) + LAG_NS
-        assert spin_until(lambda: _stamp_ns(heard('/odom')[-1]) > decided_by, 60.0)
-        taken_over = [m for m in heard('/odom') if paused_at < _stamp_ns(m) <= decided_by]
+        # the resumption to the first period the sim applied the new order in (/thrust of
+        # the same period; the autopilot decided on samples before it, however long DDS took
+        # to match it to the sim, and however fast the sim ran to catch up after the pause)
+        def applied_at():
+            return next((_stamp_ns(odom) for odom, thrust in zip(heard('/odom'), heard('/thrust'))
+                         if _stamp_ns(odom) > paused_at and thrust.data != AHEAD), None)
+        assert spin_until(lambda: applied_at() is not None, 60.0)
+        decided_by = applied_at()
+        taken_over = [m for m in heard('/odom') if paused_at < _stamp_ns(m) < decided_by]
         taken_over_at = _stamp_ns(taken_over[0])
         assert min(_bow(m) for m in taken_over) > 0.0
         assert first_order == -ASTERN, orders()
@@ -308,5 +310,5 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
           f'{len(odom)} in the bag; {pilot1_count} orders of the first autopilot, '
           f'{len(bag_pilot2)} of the second ({unrecorded} heard, not in the bag); '
           f'{summary[0].split("]: ")[-1]}; recorder: '
-          f'{paused[0].split("]: ")[-1]}; first order heard '
-          f'{(clock(first_order_wall) - paused_at) * 1e-9:.2f} s simulated after the resumption')
+          f'{paused[0].split("]: ")[-1]}; the first order applied '
+          f'{(decided_by - paused_at) * 1e-9:.2f} s simulated after the resumption')

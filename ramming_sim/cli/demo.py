@@ -183,9 +183,15 @@ class Graph:
         def on_clock(msg):
             self.sim_time = msg.clock.sec + msg.clock.nanosec * 1e-9
 
-        self.node.create_subscription(
-            DiagnosticStatus, f'/{ram_result.TOPIC}',
-            lambda msg: self.results.append(ram_result.summary(msg)), ram_result.QOS.profile())
+        def on_result(msg):
+            try:
+                self.results.append(ram_result.summary(msg))
+            except ValueError as error:     # not the autopilot's: say so, carry on
+                print(f'ramming-sim demo: warning: /{ram_result.TOPIC}: {error}',
+                      file=sys.stderr, flush=True)
+
+        self.node.create_subscription(DiagnosticStatus, f'/{ram_result.TOPIC}', on_result,
+                                      ram_result.QOS.profile())
         self.node.create_subscription(String, '/autopilot/phase',
                                       lambda msg: setattr(self, 'phase', msg.data),
                                       Qos(transient_local=True, depth=1).profile())

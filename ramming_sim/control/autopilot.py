@@ -86,15 +86,17 @@ class RamSummary:
     def values(self):
         """(key, text) pairs of every field, units in the keys: :meth:`from_values` reads them.
 
-        Floats in ``repr`` (they read back exactly), the penetration of a
-        first ram '' (it has none), booleans 'true' or 'false'.
+        Floats in Python's ``repr`` (they read back exactly; numpy floats too),
+        the penetration of a first ram '' (it has none), booleans 'true' or 'false'.
         """
-        pen = '' if self.penetration is None else repr(self.penetration)
+        def text(value):
+            return repr(float(value))
+        pen = '' if self.penetration is None else text(self.penetration)
         return (('index', str(self.index)), ('rams', str(self.rams)),
-                ('arrival_point_m', repr(self.arrival_point)), ('penetration_m', pen),
-                ('max_pitch_deg', repr(self.max_pitch_deg)),
-                ('impact_speed_m_s', repr(self.impact_speed)),
-                ('start_time_s', repr(self.start_time)), ('duration_s', repr(self.duration)),
+                ('arrival_point_m', text(self.arrival_point)), ('penetration_m', pen),
+                ('max_pitch_deg', text(self.max_pitch_deg)),
+                ('impact_speed_m_s', text(self.impact_speed)),
+                ('start_time_s', text(self.start_time)), ('duration_s', text(self.duration)),
                 ('timed_out', 'true' if self.timed_out else 'false'))
 
     @classmethod
