@@ -31,6 +31,8 @@ PHASE_QOS = Qos(transient_local=True, depth=1).profile()
 #: wall seconds to wait for the sim to report the final 0 N applied
 STOP_CONFIRM_TIMEOUT = 1.0
 SPIN_TIMEOUT = 0.05     # s wall
+#: messages of one topic taken per executor callback (AutopilotNode._subscribe_in_bursts)
+BURST = 100
 
 
 #: the parameters as settings (read at start-up; checked by ramming_sim.ros.node_params)
@@ -67,8 +69,9 @@ class AutopilotNode(CheckedParameters, Node):
         self.thrust_pub = self.create_publisher(Float64, 'thrust_cmd', 10)
         self.phase_pub = self.create_publisher(String, '~/phase', PHASE_QOS)
         self.ram_pub = self.create_publisher(DiagnosticStatus, '~/ram', ram_result.QOS.profile())
-        self.create_subscription(Odometry, 'odom', self._on_odom, SAMPLE_QOS)
-        self.create_subscription(WrenchStamped, 'ice_force', self._on_ice, SAMPLE_QOS)
+        for msg_type, topic, callback in ((Odometry, 'odom', self._on_odom),
+                                          (WrenchStamped, 'ice_force', self._on_ice)):
+            self._subscribe_in_bursts(msg_type, topic, callback)
         self.phase_pub.publish(String(data=self.pilot.phase))
         self.get_logger().info(
             f'ready: {values["rams"] or "unlimited"} rams, ahead {values["ahead_thrust"]:g} N, '
@@ -93,6 +96,25 @@ class AutopilotNode(CheckedParameters, Node):
         return self.holding_back
 
     # --- samples ------------------------------------------------------------------------
+    def _subscribe_in_bursts(self, msg_type, topic, callback):
+        """Subscribe ``callback``: the executor's message, then up to BURST - 1 more taken.
+
+        The executor's wait per message cost more than a sample's work: one at a
+        time, a demo at real-time factor 6 beside a second test worker lost 15 % of
+        odom (8000 stamps, a 3.2 s hole at a ram's end, which then ended late), the
+        reader's history overflowing while the node waited. The recorder takes its
+        messages the same way.
+        """
+        def burst(msg):
+            callback(msg)
+            for _ in range(BURST - 1):
+                with subscription.handle:
+                    taken = subscription.handle.take_message(msg_type, False)
+                if taken is None:
+                    return
+                callback(taken[0])
+        subscription = self.create_subscription(msg_type, topic, burst, SAMPLE_QOS)
+
     def _on_odom(self, msg):
         now = time.monotonic()
         silence = self.watchdog.feed(now)
