@@ -274,8 +274,8 @@ def print_report(figures):
     print(f'simulated {figures["simulated_s"]:.1f} s in {figures["wall_s"]:.0f} s wall: '
           f'real-time factor {figures["real_time_factor"]:.2f} (asked '
           f'{figures["real_time_factor_set"]:g}, 0 = as fast as possible)')
-    print(f'rams completed: {bag["rams"]} in the bag, {pilot["rams_logged"]} summaries in the '
-          f'autopilot log ({pilot["timed_out"]} timed out), impact speeds '
+    print(f'rams completed: {bag["rams"]} in the bag\'s phases, {pilot["rams_logged"]} '
+          f'results on autopilot/ram ({pilot["timed_out"]} timed out), impact speeds '
           f'{pilot["impact_speeds"]} m/s')
     if bag['max_odom_gap_s'] is None:
         print(f'bag: {bag["messages"]} messages, {bag["odom_in_bag"]} odom')
