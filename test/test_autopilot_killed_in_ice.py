@@ -213,7 +213,7 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
         # The bow in the ice at the take-over is tested, not assumed: on every odom from
         # the resumption to the first period the sim applied the new order in (/thrust of
         # the same period; the autopilot decided on samples before it, however long DDS took
-        # to match it to the sim, and however fast the sim ran to catch up after the pause)
+        # to match it to the sim, and however far the watch's newest /clock trailed the sim)
         def applied_at():
             return next((_stamp_ns(odom) for odom, thrust in zip(heard('/odom'), heard('/thrust'))
                          if _stamp_ns(odom) > paused_at and thrust.data != AHEAD), None)
