@@ -51,7 +51,7 @@ def _wrench(i):
     return msg
 
 
-def _bag(path, messages):
+def _bag(path, messages, serialize=lambda topic, i, msg: serialize_message(msg)):
     """A bag of ``messages``: {topic: (type name, [message])}, interleaved in log time."""
     writer = BagWriter(str(path))
     for topic, (type_name, _) in messages.items():
@@ -59,7 +59,7 @@ def _bag(path, messages):
     for i in range(COUNT):
         for k, (topic, (_, msgs)) in enumerate(messages.items()):
             if i < len(msgs):
-                writer.write(topic, i * 1000 + k, serialize_message(msgs[i]))
+                writer.write(topic, i * 1000 + k, serialize(topic, i, msgs[i]))
     writer.close()
     return Bag(str(path))
 
@@ -102,6 +102,30 @@ def test_fixed_layouts_are_cut_from_the_bytes_with_the_decoded_values(tmp_path, 
     # each fixed topic decodes its first message twice (to learn the layout, to check it)
     assert len(calls) == 6 and len(read['/silent']['data']) == 0
     assert read['/odom']['header.stamp.sec'].dtype == np.int32
+    _assert_columns_equal_decoding(bag, fields)
+
+
+#: the alignment padding of the layouts above: CDR leaves its bytes undefined (rclpy's
+#: serializer writes whatever its buffer held), so they may differ message to message
+PADDING = {'/odom': (21, 22, 23, 38, 39, 40, 41, 42, 43), '/ice_force': (26, 27)}
+
+
+def _with_padding(topic, i, msg):
+    data = bytearray(serialize_message(msg))
+    for k in PADDING[topic]:
+        data[k] = (i * 37 + k) % 256
+    return bytes(data)
+
+
+def test_padding_bytes_that_differ_keep_the_fixed_layout(tmp_path, monkeypatch):
+    bag = _bag(tmp_path / 'padding', {
+        '/odom': ('nav_msgs/msg/Odometry', [_odom(i) for i in range(COUNT)]),
+        '/ice_force': ('geometry_msgs/msg/WrenchStamped', [_wrench(i) for i in range(COUNT)])},
+        _with_padding)
+    fields = {'/odom': ODOM, '/ice_force': WRENCH}
+    calls = _decodes(bag, monkeypatch)
+    read_columns(bag, fields)
+    assert len(calls) == 4
     _assert_columns_equal_decoding(bag, fields)
 
 

@@ -41,8 +41,9 @@ SETTLE_TIME = 0.5
 DRAIN_TIME = 2.0
 STOP_TIMEOUT = 30.0     # s wall for a process to exit after SIGINT
 POLL_PERIOD = 0.2       # s wall
-#: s wall the demo still listens after the autopilot exits, for its last result in flight
-RESULTS_TIME = 0.5
+#: s wall the demo listens at most after the autopilot exits, for a last result in flight
+#: (the autopilot waits for its readers' acknowledgement before it exits)
+RESULTS_TIME = 3.0
 PROGRESS_PERIOD = 2.0   # s wall between progress lines
 
 
@@ -279,7 +280,8 @@ def follow_autopilot(processes, graph, rams, timeout):
     end = next_progress + timeout
     tty = sys.stdout.isatty()
     exited_at = None
-    while exited_at is None or time.monotonic() < exited_at + RESULTS_TIME:
+    while exited_at is None or (len(graph.results) < rams
+                                and time.monotonic() < exited_at + RESULTS_TIME):
         graph.executor.spin_once(timeout_sec=POLL_PERIOD)
         for summary in graph.results[printed:]:
             print(('\n' if tty else '') + summary.line(), flush=True)
@@ -302,6 +304,9 @@ def follow_autopilot(processes, graph, rams, timeout):
             processes.check_running(('sim', 'recorder'))
             if wall > end:
                 raise DemoError(f'the rams did not finish within {timeout:g} s of wall time')
+    if len(graph.results) < rams:
+        print(f'ramming-sim demo: warning: {len(graph.results)} of {rams} ram results reached '
+              'the demo; the report below is read from the bag', file=sys.stderr)
     return graph.results
 
 

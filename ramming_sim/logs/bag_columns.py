@@ -21,7 +21,7 @@ from .bag_reader import get_field
 #: the stamp of a Header, which leads the message body (CDR offsets after the 4-byte
 #: encapsulation header): field: (numpy type, byte offset)
 _STAMP_FIELDS = {'header.stamp.sec': ('<i4', 4), 'header.stamp.nanosec': ('<u4', 8)}
-_STAMP_BYTES = slice(4, 12)
+_ENCAPSULATION_ID = slice(0, 2)
 
 
 def read_columns(bag, fields):
@@ -72,10 +72,12 @@ def _fixed(bag, messages, names):
         return None
     matrix = np.frombuffer(b''.join(m.data for m in messages),
                            dtype=np.uint8).reshape(len(messages), size)
-    # everything before the float64s but the stamp: the CDR header and the strings
-    constant = np.ones(found[2], dtype=bool)
-    if fast.header:
-        constant[_STAMP_BYTES] = False
+    # what must be alike in every message: the encapsulation id and the strings (not the
+    # stamp, which varies, nor the alignment padding, whose bytes CDR leaves undefined)
+    constant = np.zeros(found[2], dtype=bool)
+    constant[_ENCAPSULATION_ID] = True
+    for start, end in found[3]:
+        constant[start:end] = True
     if not (matrix[:, :found[2]][:, constant] == matrix[0, :found[2]][constant]).all():
         return None
     columns = {}

@@ -335,20 +335,24 @@ class _FastDecoder:
             self.classes, self.failed = None, True
 
     def layout(self, data):
-        """(stamp (sec, nanosec) or None, header strings, offset of the first float64) of ``data``.
+        """(stamp (sec, nanosec) or None, header strings, offset of the first float64,
+        spans) of ``data``; spans: the (start, end) byte ranges of the strings' lengths
+        and characters, which with the encapsulation id are all that is not a number or
+        alignment padding (which CDR leaves undefined: a serializer may write any byte).
 
         None unless ``data`` is little-endian CDR of exactly this layout's length.
         """
         if data[:2] != b'\x00\x01':
             return None
         try:
-            offset, stamp, strings = 4, None, []
+            offset, stamp, strings, spans = 4, None, [], []
             if self.header:
                 stamp = _STAMP.unpack_from(data, offset)
                 offset += 8
                 for _ in range(self.strings):
                     offset = 4 + ((offset - 4 + 3) & ~3)
                     (length,) = _LENGTH.unpack_from(data, offset)
+                    spans.append((offset, offset + 4 + length))
                     offset += 4
                     strings.append(bytes(data[offset:offset + length - 1]).decode('utf-8')
                                    if length > 1 else '')
@@ -356,14 +360,16 @@ class _FastDecoder:
         except (struct.error, UnicodeDecodeError):
             return None
         offset = 4 + ((offset - 4 + 7) & ~7)
-        return (stamp, strings, offset) if len(data) == offset + self.values.size else None
+        if len(data) != offset + self.values.size:
+            return None
+        return stamp, strings, offset, spans
 
     def decode(self, data):
         """The message of ``data``, or None where the generic decoder must decide."""
         found = None if self.classes is None else self.layout(data)
         if found is None:
             return None
-        stamp, strings, offset = found
+        stamp, strings, offset, _ = found
         objects = {path: cls() for path, cls in self.classes.items()}
         if self.header:
             objects['header.stamp'].sec, objects['header.stamp'].nanosec = stamp

@@ -6,6 +6,7 @@ import time
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
+from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import Float64, String
@@ -30,6 +31,8 @@ SAMPLE_QOS = Qos(depth=1000).profile()
 PHASE_QOS = Qos(transient_local=True, depth=1).profile()
 #: wall seconds to wait for the sim to report the final 0 N applied
 STOP_CONFIRM_TIMEOUT = 1.0
+#: s wall: how long an exiting node waits for its readers to acknowledge its last results
+RESULTS_ACK_TIMEOUT = 2.0
 SPIN_TIMEOUT = 0.05     # s wall
 #: messages of one topic taken per executor callback (AutopilotNode._subscribe_in_bursts)
 BURST = 100
@@ -200,6 +203,10 @@ class AutopilotNode(CheckedParameters, Node):
             executor.spin_once(timeout_sec=SPIN_TIMEOUT)
             self.command(time.monotonic())
         confirmed = 'applied' if applied and applied[-1] == 0.0 else 'not confirmed by the sim'
+        # a result published just before the exit dies with the node unless its readers
+        # (the recorder, the demo) have it: transient local lasts only as long as the writer
+        for publisher in (self.ram_pub, self.phase_pub):
+            publisher.wait_for_all_acked(Duration(seconds=RESULTS_ACK_TIMEOUT))
         self.get_logger().info(
             f'stopped ({reason}): thrust_cmd 0 N sent, {confirmed}; '
             f'{self.pilot.rams_done} rams, {self.samples} samples from '
