@@ -21,6 +21,7 @@ from ..core import ram  # noqa: F401
 from ..node_settings import Setting
 from ..params import Limit
 from ..ros import ram_result
+from ..ros.bursts import subscribe_in_bursts
 from ..ros.node_params import CheckedParameters, declare_settings
 from ..ros.topics import Qos
 from .autopilot import NODE_NAME, PARAMETERS
@@ -34,8 +35,6 @@ STOP_CONFIRM_TIMEOUT = 1.0
 #: s wall: how long an exiting node waits for its readers to acknowledge its last results
 RESULTS_ACK_TIMEOUT = 2.0
 SPIN_TIMEOUT = 0.05     # s wall
-#: messages of one topic taken per executor callback (AutopilotNode._subscribe_in_bursts)
-BURST = 100
 
 
 #: the parameters as settings (read at start-up; checked by ramming_sim.ros.node_params)
@@ -72,9 +71,11 @@ class AutopilotNode(CheckedParameters, Node):
         self.thrust_pub = self.create_publisher(Float64, 'thrust_cmd', 10)
         self.phase_pub = self.create_publisher(String, '~/phase', PHASE_QOS)
         self.ram_pub = self.create_publisher(DiagnosticStatus, '~/ram', ram_result.QOS.profile())
-        for msg_type, topic, callback in ((Odometry, 'odom', self._on_odom),
-                                          (WrenchStamped, 'ice_force', self._on_ice)):
-            self._subscribe_in_bursts(msg_type, topic, callback)
+        # in bursts: one message per executor callback lost 15 % of odom under load
+        subscribe_in_bursts(self, Odometry, 'odom', lambda msg, _: self._on_odom(msg),
+                            SAMPLE_QOS)
+        subscribe_in_bursts(self, WrenchStamped, 'ice_force', lambda msg, _: self._on_ice(msg),
+                            SAMPLE_QOS)
         self.phase_pub.publish(String(data=self.pilot.phase))
         self.get_logger().info(
             f'ready: {values["rams"] or "unlimited"} rams, ahead {values["ahead_thrust"]:g} N, '
@@ -99,25 +100,6 @@ class AutopilotNode(CheckedParameters, Node):
         return self.holding_back
 
     # --- samples ------------------------------------------------------------------------
-    def _subscribe_in_bursts(self, msg_type, topic, callback):
-        """Subscribe ``callback``: the executor's message, then up to BURST - 1 more taken.
-
-        The executor's wait per message cost more than a sample's work: one at a
-        time, a demo at real-time factor 6 beside a second test worker lost 15 % of
-        odom (8000 stamps, a 3.2 s hole at a ram's end, which then ended late), the
-        reader's history overflowing while the node waited. The recorder takes its
-        messages the same way.
-        """
-        def burst(msg):
-            callback(msg)
-            for _ in range(BURST - 1):
-                with subscription.handle:
-                    taken = subscription.handle.take_message(msg_type, False)
-                if taken is None:
-                    return
-                callback(taken[0])
-        subscription = self.create_subscription(msg_type, topic, burst, SAMPLE_QOS)
-
     def _on_odom(self, msg):
         now = time.monotonic()
         silence = self.watchdog.feed(now)

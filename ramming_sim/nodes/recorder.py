@@ -54,8 +54,6 @@ SCENARIO_RETRY = 2.0
 #: most DRAIN_LIMIT s wall (a sim publishing faster than the bag is written never lets up)
 DRAIN_QUIET = 0.5
 DRAIN_LIMIT = 10.0
-#: messages of one topic taken per executor callback (RecorderNode._burst)
-BURST = 100
 TIME_BASE = '/odom'
 #: rmw's placeholders for the node of an endpoint whose node is not yet discovered
 #: (rmw_dds_common's graph cache)
@@ -125,30 +123,14 @@ class RecorderNode:
 
     def _subscribe(self, topic, type_name, latched):
         from ..logs.schemas import message_class
+        from ..ros.bursts import subscribe_in_bursts
         from ..ros.topics import Qos
         qos = Qos(transient_local=latched, depth=self.depth).profile()
         stamped = self._first_field(type_name) in _STAMP_FIRST
-        subscription = self.subscriptions[topic] = self.node.create_subscription(
-            message_class(type_name), topic,
-            lambda data, info: self._burst(subscription, topic, type_name, stamped, data, info),
+        self.subscriptions[topic] = subscribe_in_bursts(
+            self.node, message_class(type_name), topic,
+            lambda data, info: self._received(topic, type_name, stamped, data, info),
             qos, raw=True)
-
-    def _burst(self, subscription, topic, type_name, stamped, data, info):
-        """The executor's message, then up to BURST - 1 more taken from the same queue.
-
-        The executor's wait set and task per message cost twice what writing does: taken
-        in bursts, the recorder keeps up with the sim at real-time factor 0 (issue 14,
-        ``bench/bench_dds_soak.py``). One at a time it fell minutes behind on a loaded
-        machine, and in one run stopped receiving altogether (idle for 4 minutes, no
-        warning, the bag ending at 34.6 s simulated while the sim ran on to 300 s).
-        """
-        self._received(topic, type_name, stamped, data, info)
-        for _ in range(BURST - 1):
-            with subscription.handle:
-                taken = subscription.handle.take_message(subscription.msg_type, True)
-            if taken is None:
-                return
-            self._received(topic, type_name, stamped, *taken)
 
     def _received(self, topic, type_name, stamped, data, info):
         wall = time.monotonic_ns()
