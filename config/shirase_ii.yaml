@@ -35,6 +35,11 @@
       thickness_sd: 0.0            # m, random along-track variation (0 = uniform ice)
       thickness_correlation_length: 50.0   # m, of that variation
       thickness_seed: 0.0          # its seed
+      snow_thickness: 0.0          # m, snow on the plate (0 = bare ice, as the paper)
+      snow_density: 350.0          # kg/m^3
+      snow_compressive_strength: 1.0e+5   # Pa
+      wet_fraction: 0.0            # of the hull-ice contact wetted by melt water
+      wet_friction: 0.05           # ship-ice friction where wet
     water:
       density: 1010.0              # kg/m^3
       gravity: 9.8                 # m/s^2

@@ -142,6 +142,21 @@ class IceParams(_Validated):
                               '1 = the plate edge deflects under the load as a beam on an '
                               'elastic foundation (extended model), 0 = a rigid edge (the paper)',
                               low_open=False)
+    snow_thickness: float = _p(0.0, 0.0, 5.0, 'm',
+                               'snow layer on the plate: it loads the plate (lower freeboard) '
+                               'and is crushed at its own strength before the ice (0 = bare '
+                               "ice, the paper's plate)", low_open=False)
+    snow_density: float = _p(350.0, 50.0, 917.0, 'kg/m^3',
+                             'density of the snow (Antarctic sea-ice snow: 300-400)')
+    snow_compressive_strength: float = _p(0.1e6, 0.0, 1.0e7, 'Pa',
+                                          'crushing strength of the snow (0.01-1 MPa for '
+                                          'densities 200-500 kg/m^3)')
+    wet_fraction: float = _p(0.0, 0.0, 1.0, '1',
+                             'fraction of the hull-ice contact wetted by melt water: the '
+                             'ship-ice friction is wet_friction there (0 = dry ice)',
+                             low_open=False)
+    wet_friction: float = _p(0.05, 0.0, 1.0, '1', 'ship-ice friction coefficient of wet ice',
+                             low_open=False)
 
 
 @dataclass(frozen=True)

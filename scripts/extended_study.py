@@ -5,7 +5,8 @@ a campaign of ``--rams`` rams at the band's mean EM thickness, its mean
 maximum speed and its mean maximum thrust over the breadth (no spread:
 ``ramming-sim validate`` draws the spreads). Prints one row per band and
 reading: mean penetration (rams 2 on), mean max pitch, floes per ram,
-timeouts. The table is pasted in docs/model.md, "The extended model".
+timeouts. The snow readings split the EM thickness into snow and ice as
+``validate --snow-fraction`` does. The table is pasted in docs/model.md, "The extended model".
 
     .venv/bin/python scripts/extended_study.py [--rams 5] [--reading NAME ...]
 """
@@ -13,6 +14,7 @@ timeouts. The table is pasted in docs/model.md, "The extended model".
 import argparse
 import statistics
 
+from ramming_sim.batch.validation import scenario_for_em_thickness
 from ramming_sim.core.ram import run_campaign
 from ramming_sim.logs.monitoring import KNOT
 from ramming_sim.logs.report import read_measured
@@ -28,8 +30,16 @@ READINGS = {
     'flare 30 deg': {'ship.flare_angle_deg': 30.0},
     'Kashteljan capacity': {'ice.edge_capacity_coefficient': 0.0},
     'no rate effect': {'ice.capacity_rate': 0.0},
+    'wet ice': {'ice.wet_fraction': 1.0},
+    'snow 0.5 m on the ice': {'ice.snow_thickness': 0.5},
+    'snow 10 %': {},
+    'snow 20 %': {},
     'paper': preset('paper'),
 }
+#: the readings with snow: reading -> (share of the EM reading that is snow, or None;
+#: snow added on the band's ice, m)
+SNOW = {'snow 0.5 m on the ice': (None, 0.5), 'snow 10 %': (0.1, 0.0),
+        'snow 20 %': (0.2, 0.0)}
 
 
 def bands():
@@ -48,10 +58,12 @@ def main():
     for name in args.reading or list(READINGS):
         for band in bands():
             measured = band.mean
-            scenario = Scenario().with_values({**EXTENDED, **READINGS[name],
-                                               'ice.thickness': measured['thickness'],
-                                               'sim.initial_speed': measured['max_speed_kt']
-                                               * KNOT})
+            fraction, depth = SNOW.get(name, (None, 0.0))
+            scenario = scenario_for_em_thickness(
+                measured['thickness'] + depth,
+                Scenario().with_values({**EXTENDED, **READINGS[name],
+                                        'sim.initial_speed': measured['max_speed_kt'] * KNOT}),
+                fraction)
             rams = run_campaign(scenario, measured['max_thrust_kn'] * 1e3
                                 / scenario.ship.breadth, args.rams).rams
             distances = [r.penetration for r in rams[1:]]

@@ -14,6 +14,7 @@ import statistics
 import numpy as np
 import pytest
 
+from ramming_sim.batch.cases import BatchInputError
 from ramming_sim.batch.validation import (
     PROPERTY_SPREADS,
     band_result,
@@ -151,10 +152,34 @@ def test_draws_are_clipped_to_the_allowed_ranges():
     assert min(thrust) == 0.0 and max(thrust) == 200.0
 
 
-def test_em_thickness_hook_puts_the_whole_reading_into_the_ice():
+def test_em_thickness_puts_the_whole_reading_into_the_ice_by_default():
     scenario = scenario_for_em_thickness(3.7, Scenario())
-    assert scenario.ice.thickness == 3.7
+    assert scenario.ice.thickness == 3.7 and scenario.ice.snow_thickness == 0.0
     assert scenario.ice.flexural_strength == Scenario().ice.flexural_strength
+
+
+def test_a_snow_fraction_splits_the_em_reading_into_snow_and_ice():
+    scenario = scenario_for_em_thickness(4.0, Scenario(), snow_fraction=0.25)
+    assert scenario.ice.thickness == pytest.approx(3.0, rel=1e-15)
+    assert scenario.ice.snow_thickness == pytest.approx(1.0, rel=1e-15)
+    rams = draw_rams(measured_bands([4.5])[0], Scenario(), 50, np.random.default_rng(3),
+                     snow_fraction=0.1)
+    for ram in rams:
+        ice = ram.scenario.ice
+        assert ice.thickness + ice.snow_thickness == pytest.approx(ram.em_thickness, rel=1e-12)
+        assert ice.snow_thickness == pytest.approx(0.1 * ram.em_thickness, rel=1e-12)
+
+
+def test_a_snow_depth_of_the_scenario_is_the_snow_of_every_em_reading():
+    snowy = Scenario().with_values({'ice.snow_thickness': 0.6})
+    scenario = scenario_for_em_thickness(4.0, snowy)
+    assert scenario.ice.snow_thickness == 0.6
+    assert scenario.ice.thickness == pytest.approx(3.4, rel=1e-15)
+    with pytest.raises(BatchInputError, match='both give the snow'):
+        scenario_for_em_thickness(4.0, snowy, snow_fraction=0.1)
+    with pytest.raises(BatchInputError, match=r'ice.snow_thickness = 0.6 m is not below the '
+                                              r'EM reading 0.5 m'):
+        scenario_for_em_thickness(0.5, snowy)
 
 
 def test_reported_ram_is_the_cores_ram_of_the_drawn_scenario(run):
@@ -254,6 +279,10 @@ def test_model_choices_come_from_the_presets():
     (['--samples', '-2'], '--samples -2: must be at least 1'),
     (['--seed', '-1'], '--seed -1: must be 0 or more'),
     (['--jobs', '0'], '--jobs 0: must be at least 1'),
+    (['--snow-fraction', '1'], '--snow-fraction 1: must be in [0, 1)'),
+    (['--snow-fraction', 'nan'], '--snow-fraction nan: must be in [0, 1)'),
+    (['--snow-fraction', '0.1', '--set', 'ice.snow_thickness=0.5'],
+     '--snow-fraction 0.1 and ice.snow_thickness = 0.5 m both give the snow'),
     (['--bands', '3.2'], '--bands 3.2: no band of Table 3 starts there (allowed: 1.8, 3, '),
     (['--bands', 'x'], "--bands: expected a number, got 'x'"),
     (['--set', 'ice.friction=5'], 'ice.friction = 5.0 is outside the allowed range [0, 1]'),

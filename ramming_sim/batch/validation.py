@@ -88,13 +88,25 @@ PROPERTY_SPREADS = (
 )
 
 
-def scenario_for_em_thickness(em_thickness, scenario):
+def scenario_for_em_thickness(em_thickness, scenario, snow_fraction=None):
     """The scenario of a ram whose EM sensor read ``em_thickness`` m (snow + ice).
 
-    The hook for a snow split: for now the whole reading is ice. A model with
-    a snow layer replaces this with its split of the EM total.
+    The snow is either a share of the reading, ``snow_fraction`` f (snow f
+    times it, ice the rest), or, without one, the scenario's own
+    ``ice.snow_thickness`` (0 by default: the whole reading is ice, the plate
+    bare, as the paper took it) with the ice the rest of the reading.
     """
-    return scenario.with_values({'ice.thickness': em_thickness})
+    snow = scenario.ice.snow_thickness
+    if snow_fraction is not None:
+        if snow > 0.0:
+            raise BatchInputError(f'--snow-fraction {snow_fraction:g} and ice.snow_thickness = '
+                                  f'{snow:g} m both give the snow; give one of them')
+        snow = snow_fraction * em_thickness
+    if snow >= em_thickness:
+        raise BatchInputError(f'ice.snow_thickness = {snow:g} m is not below the EM reading '
+                              f'{em_thickness:g} m (snow + ice) of a drawn ram; give less snow')
+    return scenario.with_values({'ice.thickness': em_thickness - snow,
+                                 'ice.snow_thickness': snow})
 
 
 def _clip(values, limit):
@@ -114,8 +126,11 @@ class BandRam:
     properties: dict = field(default_factory=dict)   # {dotted name: drawn value}
 
 
-def draw_rams(band, base, samples, rng, first_index=0):
-    """``samples`` :class:`BandRam` of a measured band (see the module docstring)."""
+def draw_rams(band, base, samples, rng, first_index=0, snow_fraction=None):
+    """``samples`` :class:`BandRam` of a measured band (see the module docstring).
+
+    ``snow_fraction`` splits each EM reading (:func:`scenario_for_em_thickness`).
+    """
     thickness = _clip(rng.normal(band.mean['thickness'], band.sd['thickness'], samples),
                       limit_of('ice.thickness'))
     speed = _clip(rng.normal(band.mean['max_speed_kt'], band.sd['max_speed_kt'], samples)
@@ -130,7 +145,8 @@ def draw_rams(band, base, samples, rng, first_index=0):
         properties = {name: float(values[k]) for name, values in drawn.items()}
         scenario = scenario_for_em_thickness(
             float(thickness[k]), base.with_values({**properties,
-                                                   'sim.initial_speed': float(speed[k])}))
+                                                   'sim.initial_speed': float(speed[k])}),
+            snow_fraction)
         rams.append(BandRam(index=first_index + k, band=(band.low, band.high),
                             em_thickness=float(thickness[k]), thrust_kn=float(thrust[k]),
                             scenario=scenario, properties=properties))
@@ -155,7 +171,7 @@ def is_target(band):
     return TARGET_LOW <= band.low and band.high <= TARGET_HIGH
 
 
-def draw_protocol(bands, base, samples, seed):
+def draw_protocol(bands, base, samples, seed, snow_fraction=None):
     """Every band's rams; each band draws from its own stream of ``seed``.
 
     The stream is keyed by the band's row in Table 3, so a band's rams do not
@@ -165,7 +181,8 @@ def draw_protocol(bands, base, samples, seed):
     rams = []
     for band in bands:
         rng = np.random.default_rng([seed, rows.index(band.low)])
-        rams += draw_rams(band, base, samples, rng, first_index=len(rams))
+        rams += draw_rams(band, base, samples, rng, first_index=len(rams),
+                          snow_fraction=snow_fraction)
     return rams
 
 
@@ -180,6 +197,7 @@ def run_band_ram(ram):
     scenario = ram.scenario
     row = {'case': ram.index, 'band_low_m': ram.band[0], 'band_high_m': ram.band[1],
            'em_thickness_m': ram.em_thickness, 'ice_thickness_m': scenario.ice.thickness,
+           'snow_thickness_m': scenario.ice.snow_thickness,
            'initial_speed_m_s': scenario.sim.initial_speed,
            'thrust_kN_per_m': ram.thrust_kn, **ram.properties}
     sim = Simulator(scenario)

@@ -40,7 +40,8 @@ from .scenario_args import (
 PROG = 'ramming-sim validate'
 #: the CSV of ``--out``: one row per simulated ram
 CSV_FIELDS = (['case', 'band_low_m', 'band_high_m', 'em_thickness_m', 'ice_thickness_m',
-               'initial_speed_m_s', 'thrust_kN_per_m'] + [s.name for s in PROPERTY_SPREADS]
+               'snow_thickness_m', 'initial_speed_m_s', 'thrust_kN_per_m']
+              + [s.name for s in PROPERTY_SPREADS]
               + ['penetration_m', 'max_pitch_deg', 'outcome'])
 #: file names in ``--out DIR``
 JSON_FILE, CSV_FILE = 'validate.json', 'validate_rams.csv'
@@ -54,6 +55,10 @@ def add_arguments(parser):
     parser.add_argument('--bands', metavar='LOWS',
                         help='bands by their lower bound [m], e.g. 3.0,4.5 (default: the five '
                              'from 3.0 to 5.7 m; 1.8 adds the 1.8-3.0 band)')
+    parser.add_argument('--snow-fraction', type=float, metavar='F',
+                        help='share of each EM reading (snow + ice) that is snow, 0 <= F < 1 '
+                             '(default: the snow is ice.snow_thickness, 0 unless set: all '
+                             'ice, as the paper; docs/model.md, "Snow")')
     add_resistance_argument(parser)
     add_pool_arguments(parser)
     parser.add_argument('--out', metavar='DIR',
@@ -83,6 +88,9 @@ def _check(args):
         raise BatchInputError(f'--samples {args.samples}: must be at least 1 (rams per band)')
     if args.seed < 0:
         raise BatchInputError(f'--seed {args.seed}: must be 0 or more')
+    if args.snow_fraction is not None and not 0.0 <= args.snow_fraction < 1.0:
+        raise BatchInputError(f'--snow-fraction {args.snow_fraction:g}: must be in [0, 1) '
+                              '(the share of the EM reading that is snow)')
     if args.jobs is not None and args.jobs < 1:
         raise BatchInputError(f'--jobs {args.jobs}: must be at least 1')
     if args.jobs is not None and args.scheduler is not None:
@@ -96,7 +104,7 @@ def validate(args):
     base = campaign_scenario(args)
     if args.out is not None:
         _check_out(args.out)
-    rams = draw_protocol(bands, base, args.samples, args.seed)
+    rams = draw_protocol(bands, base, args.samples, args.seed, args.snow_fraction)
     rows = run_cases(rams, jobs=args.jobs or 1, scheduler=args.scheduler,
                      progress=not args.no_progress, worker=run_band_ram)
     results = [band_result(band, [r for r in rows if r['band_low_m'] == band.low])

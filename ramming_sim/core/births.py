@@ -7,6 +7,7 @@ breaks are returned as event rows in ``Data.events``, never as callbacks.
 from numba import njit
 import numpy as np
 
+from .hydro import floe_mass
 from .model import (
     MAX_CIRCLES,
     OUT_CAPACITY,
@@ -79,7 +80,7 @@ def _free_slot(d):
 def spawn_floe(m, d, x, z, length, thickness, angle):
     """A rectangular floe at rest at (x, z), rotated by ``angle``; returns its id."""
     b = _free_slot(d)
-    mass = m.ice_density * length * thickness
+    mass = floe_mass(m, length, thickness)
     d.q[b, 0], d.q[b, 1], d.q[b, 2] = x, z, angle
     d.v[b, :] = 0.0
     d.size[b, 0], d.size[b, 1] = length, thickness
@@ -113,13 +114,14 @@ def break_plate(m, d):
     plate[:] = d.next_plate
     plate[PLATE_EDGE] = edge + length
     new_top = plate[PLATE_TOP]
+    surface = new_top + m.snow_depth
     shift = int(round(length / m.column_spacing))
     n = columns.shape[0]
     for i in range(n):
         if i + shift < n:
-            columns[i] = min(columns[i + shift] + (new_top - top), new_top)
+            columns[i] = min(columns[i + shift] + (new_top - top), surface)
         else:
-            columns[i] = new_top
+            columns[i] = surface
 
 
 @njit(cache=True)

@@ -61,7 +61,8 @@ def _column_load(m, tx, tz):
     ux, uz = tx / length, tz / length
     nx, nz = uz, -ux
     f_nom = m.compressive_strength * m.column_spacing / ux
-    return ux, uz, nx, nz, m.column_spacing / ux, -nx * f_nom, -nz * f_nom, -m.friction * f_nom
+    friction = -m.hull_friction * f_nom
+    return ux, uz, nx, nz, m.column_spacing / ux, -nx * f_nom, -nz * f_nom, friction
 
 
 @njit(cache=True, inline='always')
@@ -148,10 +149,11 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
     first = int((world_hull[0, 0] - edge) / s)
     i0 = max(first, 0)
     i1 = min(int((world_hull[n_lower - 1, 0] - edge) / s) + 1, columns.shape[0])
-    # no column top is above the intact plate's; a rising hull segment above this
+    # no column top is above the intact plate's snow; a rising hull segment above this
     # ceiling stays clear of the ice up to its end, so its columns are skipped
-    ceiling = plate[PLATE_TOP] + m.contact_tolerance + 1e-6
-    front = front_at_height(world_hull, plate[PLATE_TOP])
+    ice_top = plate[PLATE_TOP]
+    ceiling = ice_top + m.snow_depth + m.contact_tolerance + 1e-6
+    front = front_at_height(world_hull, ice_top)
     j = 0
     loaded = -1  # the segment whose column load is in ux ... friction_force
     ux = uz = nx = nz = crushed = fx = fz = friction_force = 0.0
@@ -198,12 +200,17 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
         if v_n < 0.0:
             continue
         share, share_bottom = width / m.breadth, bottom / m.breadth
+        # crushing goes top down, so a column whose top is still above the ice's has
+        # snow where the hull is: crushed at the snow's strength
+        pressure = share_bottom
+        if m.snow_depth > 0.0 and columns[col] > ice_top:
+            pressure *= m.snow_strength
         out[OUT_CONTACT_WIDTH] = max(out[OUT_CONTACT_WIDTH], width)
         slide = vx * ux + vz * uz
         scale = min(abs(slide) / m.friction_speed, 1.0) * (1.0 if slide > 0.0 else -1.0)
-        cx, cz = share_bottom * fx, share_bottom * fz
-        gx = share_bottom * friction_force * scale * ux
-        gz = share_bottom * friction_force * scale * uz
+        cx, cz = pressure * fx, pressure * fz
+        gx = pressure * friction_force * scale * ux
+        gz = pressure * friction_force * scale * uz
         out[OUT_CRUSH_LENGTH] += share_bottom * crushed
         add_ship_load(out, rx, rz, cx, cz, gx, gz)
         out[OUT_PLATE_VERTICAL] += cz + gz

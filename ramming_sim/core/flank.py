@@ -65,6 +65,6 @@ def flank_load(m, u, breadth, z_hull, z_top, z_bottom, vx, vz):
     speed = math.hypot(vx, vz)
     gx = gz = 0.0
     if speed > 0.0:
-        friction = m.friction * sigma * area * min(speed / m.friction_speed, 1.0) / speed
+        friction = m.hull_friction * sigma * area * min(speed / m.friction_speed, 1.0) / speed
         gx, gz = -friction * vx, -friction * vz
     return fx, fz, gx, gz, z_top - 0.5 * height, bottom, area

@@ -26,6 +26,15 @@ def ship_forces(m, q, v, thrust, world_hull):
 
 
 @njit(cache=True, inline='always')
+def floe_mass(m, length, thickness):
+    """Mass of a floe per metre of breadth: its ice and the snow it carries (kg/m).
+
+    Written so that without snow it is the ice's rho_i L h to the last bit.
+    """
+    return m.ice_density * length * thickness + m.snow_load * length
+
+
+@njit(cache=True, inline='always')
 def floe_forces(m, q, v, length, thickness, corners):
     """Gravity, buoyancy and quadratic drag (Eq. 7) on one rectangular floe.
 
@@ -46,7 +55,7 @@ def floe_forces(m, q, v, length, thickness, corners):
         corners[i, 1] = q[1] + s * lx + c * lz
     area, cx, _ = immersed_area_centroid(corners, 4, 0.0)
     rho_g = m.water_density * m.gravity
-    mass = m.ice_density * length * thickness
+    mass = floe_mass(m, length, thickness)
     buoyancy = rho_g * area
     fx = 0.0
     fz = buoyancy - mass * m.gravity

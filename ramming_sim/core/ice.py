@@ -5,9 +5,21 @@ import math
 from numba import njit
 
 
-def freeboard(thickness, ice_density, water_density):
-    """Height of the ice top above still water for a floating plate (m)."""
-    return thickness * (1.0 - ice_density / water_density)
+def freeboard(thickness, ice_density, water_density, snow_load=0.0):
+    """Height of the ice top above still water for a floating plate (m).
+
+    Archimedes for the plate and the snow on it; ``snow_load`` is the snow's
+    mass per unit area (kg/m^2, :func:`snow_load`). A uniform load only sinks
+    a plate on its water foundation, it does not bend it, so the snow changes
+    neither the breaking length nor the capacity. Heavy snow floods the
+    plate (a freeboard below 0).
+    """
+    return thickness * (1.0 - ice_density / water_density) - snow_load / water_density
+
+
+def snow_load(ice):
+    """Mass of the snow on the plate per unit area, rho_s h_s (kg/m^2)."""
+    return ice.snow_density * ice.snow_thickness
 
 
 def characteristic_length(thickness, youngs_modulus, water_density, gravity):

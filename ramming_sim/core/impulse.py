@@ -81,10 +81,12 @@ def _prepare(m, q, v, inv_mass, inv_inertia, contacts, n):
 
 
 @njit(cache=True, inline='always')
-def _sweeps(friction, passes, q, v, inv_mass, inv_inertia, contacts, n):
+def _sweeps(friction, hull_friction, passes, q, v, inv_mass, inv_inertia, contacts, n):
     """``passes`` passes of normal and friction impulses over the contacts (accumulated, clamped).
 
-    All passes in one call: each inlined call takes its own references to the arrays.
+    Friction is ``hull_friction`` on the ship's contacts, ``friction`` (ice on
+    ice) on the others. All passes in one call: each inlined call takes its
+    own references to the arrays.
     """
     for _ in range(passes):
         for k in range(n):
@@ -105,7 +107,7 @@ def _sweeps(friction, passes, q, v, inv_mass, inv_inertia, contacts, n):
             vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
             kt = (inv_mass[a] + inv_mb + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
                   + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
-            limit = friction * contacts[k, 7]
+            limit = (hull_friction if b == SHIP else friction) * contacts[k, 7]
             jt_total = min(max(contacts[k, 8] - (vx * tx + vz * tz) / kt, -limit), limit)
             jt = jt_total - contacts[k, 8]
             contacts[k, 8] = jt_total
@@ -144,7 +146,8 @@ def apply_impulses(m, q, v, inv_mass, inv_inertia, contacts, n, out):
     compiled step pays a reference count per array for every Data it hands on.
     """
     _prepare(m, q, v, inv_mass, inv_inertia, contacts, n)
-    _sweeps(m.friction, m.impulse_iterations, q, v, inv_mass, inv_inertia, contacts, n)
+    _sweeps(m.friction, m.hull_friction, m.impulse_iterations, q, v, inv_mass, inv_inertia,
+            contacts, n)
     _record_on_ship(m.impulse_duration, q, contacts, n, out)
 
 

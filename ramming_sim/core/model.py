@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .hull import build_hull
-from .ice import breaking_length, edge_capacity, entrance_length, freeboard
+from .ice import breaking_length, edge_capacity, entrance_length, freeboard, snow_load
 
 SHIP = 0
 #: index of the plate as the second body of a contact
@@ -63,7 +63,11 @@ class Model(NamedTuple):
     # ice material
     ice_density: float
     compressive_strength: float
-    friction: float
+    friction: float             # ice-ice friction coefficient
+    hull_friction: float        # ship-ice friction coefficient, dry and wet parts weighted
+    snow_depth: float           # m of snow on the plate's top
+    snow_strength: float        # its crushing strength over the ice's, sigma_s / sigma_c
+    snow_load: float            # kg/m^2 of snow, carried by the plate and by its floes
     restitution: float
     drag_coefficient: float
     impulse_duration: float
@@ -97,7 +101,8 @@ class Data(NamedTuple):
     plate: np.ndarray       # (8,) edge x, top z, bottom z, thickness, P (N), breaking length,
     #                         spread width b0 (m) of the capacity P (1 + b / b0), deflection
     next_plate: np.ndarray  # (8,) the same for ice not yet reached (after the next crack)
-    columns: np.ndarray     # (N,) top z of each ice column ahead of the edge (crushed seat)
+    columns: np.ndarray     # (N,) top z of each column ahead of the edge: of its snow, or of
+    #                         its ice where the snow is gone (a crushed seat)
     events: np.ndarray      # (E, 7) breaks: time, load (N), capacity (N), crack x, floe length,
     #                         floe id, contact width (m)
     n_events: np.ndarray    # (1,) int
@@ -135,7 +140,12 @@ def build_model(scenario):
         flare_sin=math.sin(math.radians(ship.flare_angle_deg)),
         plate_flexure=ice.plate_flexure, stop_at_break=0.0,
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
-        friction=ice.friction, restitution=ice.restitution,
+        friction=ice.friction,
+        hull_friction=(1.0 - ice.wet_fraction) * ice.friction
+        + ice.wet_fraction * ice.wet_friction,
+        snow_depth=ice.snow_thickness,
+        snow_strength=ice.snow_compressive_strength / ice.compressive_strength,
+        snow_load=snow_load(ice), restitution=ice.restitution,
         drag_coefficient=ice.drag_coefficient, impulse_duration=sim.impulse_duration,
         column_spacing=sim.ice_column_spacing, contact_tolerance=sim.contact_tolerance,
         friction_speed=0.01, position_correction=0.2, impulse_iterations=8,
@@ -165,13 +175,13 @@ def new_data(scenario, model):
     data.inv_inertia[SHIP] = 1.0 / model.ship_inertia
     data.plate[:] = plate_row(scenario.ice, scenario.water, 0.0)
     data.next_plate[:] = data.plate
-    data.columns[:] = data.plate[PLATE_TOP]
+    data.columns[:] = data.plate[PLATE_TOP] + model.snow_depth
     return data
 
 
 def plate_row(ice, water, edge_x):
     """The ``plate`` row of an intact plate of the given ice with its edge at ``edge_x``."""
-    top = freeboard(ice.thickness, ice.density, water.density)
+    top = freeboard(ice.thickness, ice.density, water.density, snow_load(ice))
     capacity, spread = edge_capacity(ice, water)
     return (edge_x, top, top - ice.thickness, ice.thickness, capacity,
             breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity),

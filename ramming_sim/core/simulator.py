@@ -140,7 +140,7 @@ class Simulator:
         d = self.data
         edge = float(d.plate[PLATE_EDGE])
         d.plate[:] = plate_row(self._ice_at(edge), self.scenario.water, edge)
-        d.columns[:] = d.plate[PLATE_TOP]
+        d.columns[:] = d.plate[PLATE_TOP] + self.model.snow_depth
         self._lay_next_plate()
 
     def _lay_next_plate(self):
@@ -292,7 +292,10 @@ class Simulator:
         return float(self.data.plate[PLATE_THICKNESS])
 
     def ice_thickness_at(self, x):
-        """Plate ice thickness under world x (crushed seat included), 0 in open water."""
+        """Thickness under world x as the EM sensor measures it: snow + ice (m).
+
+        The crushed seat included; 0 in open water.
+        """
         d = self.data
         edge = d.plate[PLATE_EDGE]
         if x < edge:

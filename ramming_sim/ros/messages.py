@@ -29,7 +29,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import ColorRGBA, Float64, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ..core import freeboard
+from ..core import freeboard, snow_load
 
 ODOM_FRAME = 'odom'
 BASE_FRAME = 'base_link'
@@ -153,7 +153,8 @@ def floes(sim, ns):
                       FLOE_COLOUR) for f in sim.floes()]
     h = sim.plate_thickness
     length = sim.scenario.sim.plate_window
-    top = freeboard(h, sim.scenario.ice.density, sim.scenario.water.density)
+    ice = sim.scenario.ice
+    top = freeboard(h, ice.density, sim.scenario.water.density, snow_load(ice))
     markers.append(_cube('plate', 0, ns, sim.plate_edge + 0.5 * length, top - 0.5 * h, 0.0,
                          length, breadth, h, PLATE_COLOUR))
     hull = Marker(header=header(ns), ns='hull', id=0, type=Marker.LINE_STRIP,
