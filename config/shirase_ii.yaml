@@ -40,6 +40,7 @@
       snow_compressive_strength: 1.0e+5   # Pa
       wet_fraction: 0.0            # of the hull-ice contact wetted by melt water
       wet_friction: 0.05           # ship-ice friction where wet
+      thickness_profile: ''        # CSV of the ice along the track ('' = none), read-only
     water:
       density: 1010.0              # kg/m^3
       gravity: 9.8                 # m/s^2

@@ -19,11 +19,17 @@ class Setting:
     limit: Limit | None
     description: str = ''
     choices: tuple = ()
+    read_only: bool = False     # read at start-up only
 
 
 NODE_SETTINGS = {
     'model': Setting(DEFAULT_MODEL, None, 'model preset (docs/model.md): the modelling choices '
                      'that are not given explicitly; read-only', choices=tuple(PRESETS)),
+    'ice.thickness_profile': Setting(
+        '', None, 'CSV of the ice along the track: "x [m],ice thickness [m]" from the initial '
+        'edge, or a monitoring CSV whose EM column is read (docs/model.md, "Ice along the '
+        'track"); "" = none (ice.thickness, varied by ice.thickness_sd); read-only',
+        read_only=True),
     'publish_rate': Setting(100.0, Limit(0.0, 2000.0, 'Hz',
                                          'rate of odom, pitch, ice_force, thrust and /clock '
                                          'per simulated second')),

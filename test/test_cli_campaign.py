@@ -103,3 +103,33 @@ def test_a_thickness_profile_that_is_not_one_is_refused(tmp_path):
     assert done.returncode == 2 and 'Traceback' not in done.stderr
     assert done.stderr.count('\n') == 1
     assert '--thickness-profile' in done.stderr and 'rise strictly' in done.stderr
+
+
+@pytest.mark.slow
+def test_a_campaign_bag_names_its_ice_and_the_report_prints_it(tmp_path):
+    """Profile, snow and melt water of an offline campaign, from its bag alone."""
+    path = tmp_path / 'track.csv'
+    path.write_text('x [m],ice thickness [m]\n0,3.0\n100,4.0\n')
+    bag = tmp_path / 'bag'
+    done = _run(['campaign', '--model', 'extended', '--rams', '1', '--thrust', '40',
+                 '--sim-ram-time-limit', '10', '--thickness-profile', str(path),
+                 '--set', 'ice.snow_thickness=0.3', '--set', 'ice.wet_fraction=0.5',
+                 '--bag', str(bag)])
+    assert done.returncode == 0, done.stderr
+    path.unlink()           # the bag describes the ice without the file
+    shown = _run(['report', str(bag)])
+    assert shown.returncode == 0, shown.stderr
+    assert shown.stdout.splitlines()[0] == (
+        f'ice: thickness profile {path}, 2 points over 0.0-100.0 m, 3.00-4.00 m thick; '
+        'snow 0.30 m (350 kg/m^3, 0.1 MPa); wet 0.5 of the hull contact (friction 0.05)')
+
+
+def test_a_scenario_files_thickness_profile_is_read_and_a_bad_one_refused(tmp_path):
+    config = tmp_path / 'scenario.yaml'
+    config.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n'
+                      f'      thickness_profile: {tmp_path / "missing.csv"}\n')
+    done = _run(['campaign', '--rams', '1', '--config', str(config)])
+    assert done.returncode == 2 and 'Traceback' not in done.stderr
+    assert done.stderr.count('\n') == 1
+    assert f'{config}: ice.thickness_profile: {tmp_path / "missing.csv"}: cannot read' \
+        in done.stderr

@@ -107,6 +107,8 @@ def test_bad_start_up_parameters_exit_2_with_one_line(ros_env, tmp_path):
         'ice.thickness: expected a number': ['-p', 'ice.thickness:=thick'],
         'ice.thickness = 99.0 is outside': ['-p', 'ice.thickness:=99.0'],
         'use_sim_time': ['-p', 'use_sim_time:=true'],
+        'ice.thickness_profile: /no/such/track.csv: cannot read':
+            ['-p', 'ice.thickness_profile:=/no/such/track.csv'],
     }
     processes = {k: start_node('sim', ['--ros-args', *args], ros_env, tmp_path / f'{i}.log')
                  for i, (k, args) in enumerate(cases.items())}

@@ -17,7 +17,12 @@ from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
 from .outputs import add_overwrite_argument, new_file, writable_dir
-from .scenario_args import add_resistance_argument, add_scenario_arguments, scenario_from_args
+from .scenario_args import (
+    add_resistance_argument,
+    add_scenario_arguments,
+    scenario_from_args,
+    thickness_profile_of,
+)
 
 
 def add_arguments(parser):
@@ -34,7 +39,8 @@ def add_arguments(parser):
                         'and an animated GIF) into DIR')
     parser.add_argument('--thickness-profile', metavar='CSV',
                         help='ice thickness along the track: x [m], ice thickness [m], or a '
-                        "monitoring CSV's EM column; replaces ice.thickness (docs/model.md)")
+                        "monitoring CSV's EM column; replaces ice.thickness (docs/model.md); "
+                        "default: the scenario file's ice.thickness_profile, if any")
     add_overwrite_argument(parser)
     add_scenario_arguments(parser)
 
@@ -88,10 +94,12 @@ def run(args):
         return 2
     check_ram_thrust(args.thrust, '--thrust')
     scenario = campaign_scenario(args)
-    profile = None
-    if args.thickness_profile:
+    profile, profile_path = None, thickness_profile_of(args)
+    if profile_path:
         from ..logs.thickness_profile import read_thickness_profile
-        profile = read_thickness_profile(args.thickness_profile)
+        profile = read_thickness_profile(
+            profile_path, '--thickness-profile' if args.thickness_profile
+            else f'{args.config or "the scenario file"}: ice.thickness_profile:')
     if args.history:
         new_file(args.history, '--history', args.overwrite)
     if args.figures:
@@ -99,7 +107,9 @@ def run(args):
     recorder = None
     if args.bag:
         from ..logs.offline import CampaignBagRecorder
-        recorder = CampaignBagRecorder(args.bag, scenario, overwrite=args.overwrite)
+        recorder = CampaignBagRecorder(
+            args.bag, scenario, overwrite=args.overwrite,
+            profile=None if profile is None else (profile_path, profile))
     try:
         campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder,
                                 keep_frames=bool(args.figures), profile=profile)

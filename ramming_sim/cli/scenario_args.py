@@ -50,6 +50,15 @@ def scenario_from_args(args, extra=None):
                          model=getattr(args, 'model', None))
 
 
+def thickness_profile_of(args):
+    """The profile file of a command line: ``--thickness-profile``, else the scenario
+    file's ``ice.thickness_profile`` (the sim node's parameter), else None."""
+    if getattr(args, 'thickness_profile', None):
+        return args.thickness_profile
+    named = read_parameters(args.config or DEFAULT_FILE).get('ice.thickness_profile')
+    return named if isinstance(named, str) and named else None
+
+
 def model_of(args):
     """The model preset a command line runs: ``--model``, else the file's ``model:``, else
     the default (as :func:`~ramming_sim.scenario_file.load_scenario` picks it)."""

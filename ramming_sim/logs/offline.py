@@ -24,9 +24,13 @@ def absolute(name, namespace='/'):
 
 
 class CampaignBagRecorder:
-    """Write a campaign as the bag a live recording of the sim node would give."""
+    """Write a campaign as the bag a live recording of the sim node would give.
 
-    def __init__(self, path, scenario, publish_rate=100.0, overwrite=False):
+    ``profile``: (file named, :class:`~ramming_sim.core.profile.ThicknessProfile`)
+    of a campaign on one, for the scenario record.
+    """
+
+    def __init__(self, path, scenario, publish_rate=100.0, overwrite=False, profile=None):
         self.writer = BagWriter(path, overwrite=overwrite)
         self.dt = scenario.sim.dt
         topics = [t for t in topic_table(publish_rate) if not t.live_only]
@@ -34,7 +38,7 @@ class CampaignBagRecorder:
         for topic in topics:
             self.writer.add_topic(absolute(topic.name), type_name_of(topic.type),
                                   [topic.qos.profile()])
-        self.writer.add_metadata(SCENARIO_RECORD, scenario_record(scenario))
+        self.writer.add_metadata(SCENARIO_RECORD, scenario_record(scenario, profile=profile))
         self.thrust = None
         self.ram_starts = []
 

@@ -234,9 +234,38 @@ def band_lines(simulated, measured=None):
     return lines
 
 
+def ice_line(log):
+    """The ice of a bag's scenario record in one line, or None for a log without one.
+
+    The plate's thickness (or the profile, or the random variation), and the
+    snow and melt water where there are any: what the run was, from the bag alone.
+    """
+    if not log.has_record:
+        return None
+    ice = log.scenario.ice
+    if log.profile is not None:
+        path, profile = log.profile
+        text = (f'ice: thickness profile {path or "(no file named)"}, {len(profile.x)} points '
+                f'over {profile.x[0]:.1f}-{profile.x[-1]:.1f} m, '
+                f'{profile.h.min():.2f}-{profile.h.max():.2f} m thick')
+    elif ice.thickness_sd > 0.0:
+        text = (f'ice: {ice.thickness:.2f} m thick, varied with SD {ice.thickness_sd:.2f} m over '
+                f'{ice.thickness_correlation_length:g} m (seed {ice.thickness_seed:g})')
+    else:
+        text = f'ice: {ice.thickness:.2f} m thick, uniform'
+    if ice.snow_thickness > 0.0:
+        text += (f'; snow {ice.snow_thickness:.2f} m ({ice.snow_density:g} kg/m^3, '
+                 f'{ice.snow_compressive_strength / 1e6:g} MPa)')
+    if ice.wet_fraction > 0.0:
+        text += f'; wet {ice.wet_fraction:g} of the hull contact (friction {ice.wet_friction:g})'
+    return text
+
+
 def table(log, ram_list, measured=None):
-    """The report's text as lines: the per-ram table, a blank line, Table 3 per band."""
-    return ram_lines(ram_list, log) + [''] + band_lines(bands(ram_list), measured)
+    """The report's text as lines: the ice of the run, the per-ram table, Table 3 per band."""
+    ice = ice_line(log)
+    return (([ice, ''] if ice else []) + ram_lines(ram_list, log) + ['']
+            + band_lines(bands(ram_list), measured))
 
 
 def figures(log, ram_list, out):

@@ -4,26 +4,53 @@ Stored as the MCAP metadata record :data:`SCENARIO_RECORD` (string keys and
 values): each physics parameter under its dotted name (``ice.thickness``) as
 ``repr`` of the float, which reads back exactly, and the hull geometry of the
 core (body frame, origin at the centre of gravity) as JSON under ``hull.*``.
-A campaign bag also has the record :data:`CAMPAIGN_RECORD` with the start
+A run on a thickness profile adds the file it named (:data:`PROFILE`) and
+the profile's points as JSON (:data:`PROFILE_POINTS`), so the bag describes
+its ice without the file. A campaign bag also has the record :data:`CAMPAIGN_RECORD` with the start
 time of every ram, so the report splits rams exactly as the campaign did.
 """
 
 import json
 
 from ..core.hull import build_hull
+from ..core.profile import ThicknessProfile
 from ..params import Scenario, names
 
 SCENARIO_RECORD = 'ramming_sim/scenario'
 CAMPAIGN_RECORD = 'ramming_sim/campaign'
 HULL_KEYS = ('outline', 'stem_waterline', 'bow_shoulder', 'cg_hull')
+#: the sim's parameter naming a thickness profile file, and the read-only parameter
+#: (x0, h0, x1, h1, ...) with its points; the same keys in the scenario record
+PROFILE, PROFILE_POINTS = 'ice.thickness_profile', 'ice.thickness_profile_points'
 
 
-def scenario_record(scenario, hull=None):
-    """{key: text} of a :class:`Scenario` and its hull (built if not given)."""
+def scenario_record(scenario, hull=None, profile=None):
+    """{key: text} of a :class:`Scenario` and its hull (built if not given).
+
+    ``profile``: (file named, :class:`ThicknessProfile`) of a run on one.
+    """
     hull = build_hull(scenario.ship, scenario.water) if hull is None else hull
     record = {name: repr(value) for name, value in scenario.flat().items()}
     record.update({f'hull.{k}': json.dumps(getattr(hull, k).tolist()) for k in HULL_KEYS})
+    if profile is not None:
+        record.update(profile_record(*profile))
     return record
+
+
+def profile_record(path, profile):
+    """{key: text} of the thickness profile a run used: the file named, and its points."""
+    return {PROFILE: path,
+            PROFILE_POINTS: json.dumps([[float(x), float(h)]
+                                        for x, h in zip(profile.x, profile.h)])}
+
+
+def profile_from_record(record):
+    """(file named, :class:`ThicknessProfile`) of a scenario record, or None without one."""
+    if PROFILE_POINTS not in record:
+        return None
+    points = json.loads(record[PROFILE_POINTS])
+    return record.get(PROFILE, ''), ThicknessProfile([p[0] for p in points],
+                                                     [p[1] for p in points])
 
 
 def scenario_from_record(record):

@@ -23,6 +23,7 @@ from .scene import (
     CAMPAIGN_RECORD,
     SCENARIO_RECORD,
     hull_from_record,
+    profile_from_record,
     ram_starts_from_record,
     scenario_from_record,
 )
@@ -80,6 +81,8 @@ class ShipLog:
     ram_starts_ns: list = None  # campaign bags: the start stamp of every ram
     run_ups_ns: list = None     # live bags: when the autopilot switched to accelerating
     plate_thickness: float = math.nan  # m, of the scenario record: if the sensor reads no ice
+    has_record: bool = False    # whether ``scenario`` is the bag's record (else the default)
+    profile: tuple = None       # (file named, ThicknessProfile) of a run on a thickness profile
     bag: Bag = None             # for the scene (floe markers), if read from a bag
 
     def __post_init__(self):
@@ -180,4 +183,5 @@ def from_bag(path):
         outline=hull.get('outline'),
         ram_starts_ns=ram_starts_from_record(campaign) if campaign else None,
         run_ups_ns=_run_ups(bag, topics),
-        plate_thickness=float(record['ice.thickness']) if record else math.nan, bag=bag)
+        plate_thickness=float(record['ice.thickness']) if record else math.nan, bag=bag,
+        has_record=bool(record), profile=profile_from_record(record) if record else None)

@@ -108,6 +108,7 @@ class RecorderNode:
         self._scenario_deadline = None  # set once a node publishes odom
         self._requested_at = 0.0        # s wall, when the pending request was sent
         self._names = None
+        self._values = {}               # the sim's parameters answered so far
         self.times = PublicationTime()
         self.epochs = SimEpochs()
         self.recorded = set(topics)
@@ -187,7 +188,7 @@ class RecorderNode:
         if self._scenario_future is None:
             self._request_scenario()
         elif self._scenario_future.done():
-            self._write_scenario(self._scenario_future.result())
+            self._take_scenario(self._scenario_future.result())
         elif time.monotonic() - self._requested_at > SCENARIO_RETRY:
             self._scenario_future.cancel()
             self._scenario_future = None
@@ -202,6 +203,7 @@ class RecorderNode:
     def _request_scenario(self):
         from rcl_interfaces.srv import GetParameters
 
+        from ..logs.scene import PROFILE, PROFILE_POINTS
         from ..params import names
         if self._client is None:
             odom = next((t for t in self.subscriptions if t.endswith('/odom')), None)
@@ -216,24 +218,51 @@ class RecorderNode:
                 GetParameters, f'{ns}/{publishers[0].node_name}/get_parameters')
             self._scenario_deadline = time.monotonic() + SCENARIO_TIMEOUT
         if self._client.service_is_ready():
-            self._names = names()
+            # the profile's points only from a sim on a profile: a name the node has not
+            # declared empties rclpy's whole answer
+            self._names = [PROFILE_POINTS] if self._values else names() + [PROFILE]
             self._scenario_future = self._client.call_async(
                 GetParameters.Request(names=self._names))
             self._requested_at = time.monotonic()
 
-    def _write_scenario(self, response):
+    def _take_scenario(self, response):
+        """Keep the values answered; ask for the profile's points next, or write the record."""
         from rclpy.parameter import parameter_value_to_python
 
-        from ..logs.scene import SCENARIO_RECORD, scenario_record
+        from ..logs.scene import PROFILE, PROFILE_POINTS
+        self._scenario_future = None
+        if len(response.values) != len(self._names):
+            self.node.get_logger().warning(
+                'the sim lacks parameters the recorder asked for (not a ramming_sim sim of '
+                'this version?): the bag has no scenario record')
+            self.scenario_done = True
+            return
+        self._values.update({n: parameter_value_to_python(v)
+                             for n, v in zip(self._names, response.values)})
+        if self._values.get(PROFILE) and PROFILE_POINTS not in self._values:
+            self._request_scenario()
+        else:
+            self._write_scenario(dict(self._values))
+
+    def _write_scenario(self, values):
+        from ..core.profile import ThicknessProfile
+        from ..logs.scene import PROFILE, PROFILE_POINTS, SCENARIO_RECORD, scenario_record
         from ..params import ParameterError, Scenario
-        values = {n: parameter_value_to_python(v) for n, v in zip(self._names, response.values)}
+        points = values.pop(PROFILE_POINTS, None)
+        path = values.pop(PROFILE, None)
         try:
             scenario = Scenario().with_values({n: v for n, v in values.items()
                                                if isinstance(v, (int, float))})
-        except ParameterError as error:
+            profile = None if not points else (path or '', ThicknessProfile(points[0::2],
+                                                                            points[1::2]))
+        except (ParameterError, ValueError) as error:
             self.node.get_logger().warning(f'scenario of the sim refused ({error}): no record')
         else:
-            self.writer.add_metadata(SCENARIO_RECORD, scenario_record(scenario))
+            self.writer.add_metadata(SCENARIO_RECORD, scenario_record(scenario, profile=profile))
+            self.node.get_logger().info(
+                "scenario record written from the sim's parameters"
+                + ('' if profile is None else
+                   f', with its thickness profile ({len(profile[1].x)} points)'))
         self.scenario_done = True
 
 

@@ -70,11 +70,11 @@ def descriptor(name):
 def setting_descriptor(name, setting, read_only=False):
     """The ParameterDescriptor of a :class:`Setting`: what is allowed in words, and the range.
 
-    A choice (the sim's ``model``) is always read-only.
+    A choice (the sim's ``model``) is always read-only, as a setting that says so.
     """
     lim = setting.limit
     text = setting.description or (lim.description if lim else '')
-    read_only = read_only or bool(setting.choices)
+    read_only = read_only or bool(setting.choices) or setting.read_only
     if lim is None:
         if setting.choices:
             text = f'{text}; one of {", ".join(setting.choices)}'

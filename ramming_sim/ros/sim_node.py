@@ -13,7 +13,7 @@ the publish period within an epoch. See docs/ros_interface.md.
 import math
 import time
 
-from rcl_interfaces.msg import SetParametersResult
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -21,6 +21,8 @@ from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 
 from ..core import NumericalInstabilityError, Simulator
+from ..logs.scene import PROFILE, PROFILE_POINTS
+from ..logs.thickness_profile import ProfileFormatError, read_thickness_profile
 from ..params import ParameterError
 from ..scenario_file import NODE_NAME
 from . import messages
@@ -36,6 +38,20 @@ SIM_TIME_REFUSED = ('use_sim_time: the sim node is the clock source and cannot r
                     'simulated time; leave use_sim_time false for it')
 
 
+def load_profile(path):
+    """The :class:`~ramming_sim.core.profile.ThicknessProfile` of the file ``path``, or None.
+
+    None for ''; a file that gives no profile is a :class:`ParameterError`
+    naming the parameter, as any bad start-up parameter.
+    """
+    if not path:
+        return None
+    try:
+        return read_thickness_profile(path, flag=f'{PROFILE}:')
+    except ProfileFormatError as error:
+        raise ParameterError(str(error)) from None
+
+
 class SimNode(CheckedParameters, Node):
     """Owns one :class:`Simulator`; converts its state to ROS messages.
 
@@ -48,7 +64,15 @@ class SimNode(CheckedParameters, Node):
         if self.get_parameter('use_sim_time').value:
             raise ParameterError(SIM_TIME_REFUSED)
         self.values, scenario = declare(self)
-        self.sim = Simulator(scenario)
+        self.profile = load_profile(self.values[PROFILE])
+        if self.profile is not None:
+            # what the file held, for the recorder's scenario record (the file may change)
+            self.declare_parameter(
+                PROFILE_POINTS, [v for p in zip(self.profile.x, self.profile.h) for v in p],
+                ParameterDescriptor(name=PROFILE_POINTS, read_only=True,
+                                    description=f'the points of {PROFILE}: x0, h0, x1, h1, '
+                                                '... [m]'))
+        self.sim = Simulator(scenario, self.profile)
         Simulator(scenario).advance(1, 0.0)     # load the compiled core before the clock runs
         self.pending = scenario
         self.command = 0.0          # N, last valid command after clamping
@@ -80,7 +104,9 @@ class SimNode(CheckedParameters, Node):
         self._publish(self.schedule.due(0))
         self.get_logger().info(
             f'ready: dt = {scenario.sim.dt:g} s, real-time factor '
-            f'{self.values["sim.real_time_factor"]:g}, ice {scenario.ice.thickness:g} m')
+            f'{self.values["sim.real_time_factor"]:g}, ice '
+            + (f'{scenario.ice.thickness:g} m' if self.profile is None else
+               f'from {self.values[PROFILE]} ({len(self.profile.x)} points)'))
 
     # --- simulated time -----------------------------------------------------------------
     @property
@@ -195,7 +221,7 @@ class SimNode(CheckedParameters, Node):
 
     def _on_reset(self, request, response):
         if self.pending != self.sim.scenario:
-            self.sim = Simulator(self.pending)
+            self.sim = Simulator(self.pending, self.profile)
         else:
             self.sim.reset()
         self.fault = ''
