@@ -25,6 +25,15 @@ def ros_env():
     return env
 
 
+@pytest.fixture
+def probe(request):
+    """A :class:`ros_helpers.Probe` named after the test module, closed after the test."""
+    from ros_helpers import Probe
+    probe = Probe(f'{request.module.__name__.rpartition(".")[2]}_probe')
+    yield probe
+    probe.close()
+
+
 @pytest.fixture(scope='module')
 def dask_scheduler():
     """Address of a two-worker Dask LocalCluster on the loopback interface."""

@@ -19,7 +19,8 @@ from ramming_sim.control.autopilot import (
     AutopilotSettings,
     RamSummary,
 )
-from ramming_sim.control.samples import SamplePairer, ShipSample, odom_vx, rep103_pitch
+from ramming_sim.control.samples import SamplePairer, ShipSample
+from ramming_sim.conventions import core_pitch, rep103_pitch, world_vx
 from ramming_sim.core import Simulator
 from ramming_sim.core.hull import bow_x
 from ramming_sim.core.model import SHIP, build_model
@@ -48,7 +49,7 @@ def test_odometry_conversions_invert_the_sim_messages():
     q, v = msg.pose.pose.orientation, msg.twist.twist.linear
     pitch = rep103_pitch(q.x, q.y, q.z, q.w)
     assert pitch == pytest.approx(-0.07, abs=1e-12)
-    assert odom_vx(v.x, v.z, pitch) == pytest.approx(3.0, abs=1e-12)
+    assert world_vx(v.x, v.z, core_pitch(pitch)) == pytest.approx(3.0, abs=1e-12)
 
 
 def test_pairer_joins_by_stamp_and_counts_losses():

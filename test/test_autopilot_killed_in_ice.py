@@ -32,7 +32,7 @@ from std_msgs.msg import Float64, String
 from std_srvs.srv import SetBool
 
 from ramming_sim.control.autopilot import AutopilotSettings
-from ramming_sim.control.samples import rep103_pitch
+from ramming_sim.conventions import rep103_pitch
 from ramming_sim.core.hull import bow_x
 from ramming_sim.ros.topics import Qos
 

@@ -47,7 +47,7 @@ from test_bad_input import one_line
 
 from ramming_sim.logs.bag_reader import Bag
 from ramming_sim.logs.bag_writer import BagWriter
-from ramming_sim.ros.sim_node import WARN_THROTTLE
+from ramming_sim.nodes.sim_node import WARN_THROTTLE
 
 pytestmark = [pytest.mark.ros]
 

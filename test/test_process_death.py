@@ -38,12 +38,10 @@ ASTERN = AutopilotSettings().astern_thrust
 
 
 @pytest.fixture
-def probe():
-    from ros_helpers import Probe
-    probe = Probe('process_death_probe')
+def probe(probe):
+    """The shared probe (conftest.py), listening to ``/thrust_cmd``."""
     probe.subscribe('/thrust_cmd', Float64)
-    yield probe
-    probe.close()
+    return probe
 
 
 def _autopilot(ros_env, log, *params):

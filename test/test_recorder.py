@@ -11,7 +11,7 @@ import time
 import numpy as np
 from package_facts import CHECKOUT
 import pytest
-from ros_helpers import Probe, run_node, seconds, start_node, stop_node
+from ros_helpers import run_node, seconds, start_node, stop_node
 from rosgraph_msgs.msg import Clock
 
 from ramming_sim.cli.demo import HOLD_FACTOR, REAL_TIME_FACTOR
@@ -28,13 +28,6 @@ PERIOD_NS = 10_000_000          # odom at 100 Hz of simulated time
 #: machine keeps up; a loaded one takes longer, and records the same)
 RECORD_SIMULATED = 18.0
 RECORD_TIMEOUT = 120.0          # s wall: a bound for failing, not a measure
-
-
-@pytest.fixture
-def probe():
-    probe = Probe('recorder_test_probe')
-    yield probe
-    probe.close()
 
 
 def test_existing_bag_is_refused_with_one_line(ros_env, tmp_path):

@@ -13,7 +13,7 @@ import numpy as np
 from package_facts import CHECKOUT
 import pytest
 from rclpy.qos import ReliabilityPolicy
-from ros_helpers import Probe, run_node, seconds, start_node, stop_node
+from ros_helpers import run_node, seconds, start_node, stop_node
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 from visualization_msgs.msg import Marker
@@ -30,13 +30,6 @@ OPEN_WATER = ['--ros-args', '--params-file', CONFIG, '-p', 'sim.real_time_factor
               '-p', 'sim.start_gap:=1000.0', '-p', 'sim.initial_speed:=1.0']
 TOPICS = {t.name: t for t in topic_table(100.0)}
 HEADER_TOPICS = ('odom', 'ice_force', 'ice_force/contact', 'ice_force/friction', 'diagnostics')
-
-
-@pytest.fixture
-def probe():
-    probe = Probe()
-    yield probe
-    probe.close()
 
 
 def wait_for_odom(probe, log_path):

@@ -11,15 +11,16 @@ with one line naming the parameter.
 import numpy as np
 from package_facts import CHECKOUT
 import pytest
-from ros_helpers import Probe, seconds, start_node, stop_node
+from ros_helpers import seconds, start_node, stop_node
 from rosgraph_msgs.msg import Clock
 from visualization_msgs.msg import MarkerArray
 
 from ramming_sim.cli.demo import HOLD_FACTOR
 from ramming_sim.logs import report
 from ramming_sim.logs.bag_reader import Bag
-from ramming_sim.logs.scene import PROFILE_POINTS, SCENARIO_RECORD, profile_from_record
+from ramming_sim.logs.scene import SCENARIO_RECORD, profile_from_record
 from ramming_sim.logs.shiplog import from_bag
+from ramming_sim.node_settings import PROFILE_POINTS
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -29,13 +30,6 @@ CONFIG = str(CHECKOUT / 'config' / 'shirase_ii.yaml')
 POINTS = ((0.0, 2.6), (40.0, 3.1), (120.0, 4.4))
 RECORDED = 3.0      # s of simulated time recorded
 TIMEOUT = 120.0     # s wall: a bound for failing, not a measure
-
-
-@pytest.fixture
-def probe():
-    probe = Probe('profile_test_probe')
-    yield probe
-    probe.close()
 
 
 def _plates(messages):

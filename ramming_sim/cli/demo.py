@@ -177,12 +177,13 @@ class Graph:
         from rosgraph_msgs.msg import Clock
         from std_msgs.msg import String
 
+        from ..conventions import seconds, stamp_ns
         from ..ros import ram_result
         from ..ros.topics import CLOCK_QOS, Qos
         self.results, self.phase, self.sim_time = [], '', 0.0
 
         def on_clock(msg):
-            self.sim_time = msg.clock.sec + msg.clock.nanosec * 1e-9
+            self.sim_time = seconds(stamp_ns(msg.clock.sec, msg.clock.nanosec))
 
         def on_result(msg):
             try:

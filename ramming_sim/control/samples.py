@@ -1,9 +1,8 @@
 """What the autopilot knows of the ship: odometry as a navigation system reports it.
 
 :class:`ShipSample` holds one odometry sample converted to the world (odom)
-frame; :func:`odom_vx` and :func:`rep103_pitch` are the conversions from a
-nav_msgs/Odometry-like message (REP 103: twist in ``base_link``, pitch about
-+y bow-down positive). :class:`SamplePairer` joins odometry and ice-force
+frame by :mod:`ramming_sim.conventions` (REP 103: twist in ``base_link``,
+pitch about +y bow-down positive). :class:`SamplePairer` joins odometry and ice-force
 samples by their stamps, so that each ship sample knows whether ice touched.
 :func:`simulator_sample` is the same sample taken from a core
 :class:`~ramming_sim.core.Simulator` in-process, without the messages.
@@ -11,7 +10,8 @@ samples by their stamps, so that each ship sample knows whether ice touched.
 
 from collections import deque
 from dataclasses import dataclass
-import math
+
+from ..conventions import core_pitch, seconds
 
 
 @dataclass(frozen=True)
@@ -29,21 +29,11 @@ class ShipSample:
     touching: bool
 
 
-def rep103_pitch(qx, qy, qz, qw):
-    """Pitch (rad, REP 103: about +y, bow-down positive) of a unit quaternion."""
-    return math.asin(max(-1.0, min(1.0, 2.0 * (qw * qy - qz * qx))))
-
-
-def odom_vx(body_vx, body_vz, pitch):
-    """x velocity in the odom frame (m/s) of a base_link twist at REP 103 ``pitch`` (rad)."""
-    return math.cos(pitch) * body_vx + math.sin(pitch) * body_vz
-
-
 def simulator_sample(sim):
     """The :class:`ShipSample` the sim node's ``odom`` and ``ice_force`` carry for ``sim`` now.
 
     Pitch and vx come back from REP 103 and ``base_link`` to the core's
-    bow-up angle and world vx (the conversions above invert the node's), and
+    bow-up angle and world vx (:mod:`ramming_sim.conventions` inverts the node's), and
     ice touches when the ice force of the last advance is nonzero, as the
     autopilot node reads ``ice_force``.
     """
@@ -51,11 +41,6 @@ def simulator_sample(sim):
     force = sim.sample.contact + sim.sample.friction
     return ShipSample(sim.time, x, pitch, sim.ship_velocity[0],
                       bool(force[0] != 0.0 or force[1] != 0.0))
-
-
-def stamp_ns(sec, nanosec):
-    """Integer nanoseconds of a builtin_interfaces/Time."""
-    return int(sec) * 1_000_000_000 + int(nanosec)
 
 
 class SamplePairer:
@@ -102,5 +87,6 @@ class SamplePairer:
                 self.dropped += 1
             else:
                 ns, x, pitch, vx = self._odom.popleft()
-                done.append(ShipSample(ns * 1e-9, x, -pitch, vx, self._ice.popleft()[1]))
+                done.append(ShipSample(seconds(ns), x, core_pitch(pitch), vx,
+                                       self._ice.popleft()[1]))
         return done

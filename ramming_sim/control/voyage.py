@@ -25,6 +25,7 @@ afloat are made of them) and stay as the scenario sets them.
 
 from dataclasses import replace
 
+from ..conventions import per_metre
 from ..core import Simulator
 from ..core.ram import SAMPLE_PERIOD
 from .autopilot import Autopilot, AutopilotSettings
@@ -59,7 +60,7 @@ class Voyage:
 
     def sail(self):
         """One publish period; the :class:`RamSummary` of a ram that just ended, or None."""
-        breaks = self.sim.advance(self.steps, self.pilot.thrust / self.breadth)
+        breaks = self.sim.advance(self.steps, per_metre(self.pilot.thrust, self.breadth))
         self.floes_born += len(breaks)
         summary = self.pilot.update(simulator_sample(self.sim))
         if summary is not None:

@@ -26,7 +26,7 @@ import struct
 
 import numpy as np
 
-from ..control.samples import stamp_ns
+from ..conventions import stamp_ns, to_body, whole_ship
 from ..core.hull import build_hull
 from ..core.ledger import RamLedger
 from ..core.ram import SAMPLE_PERIOD, Frame
@@ -53,7 +53,7 @@ class RamView:
 
 def _along_ship(fx, fz, pitch, breadth):
     """Whole-ship force along the ship's x axis from world components per metre of breadth."""
-    return breadth * (np.cos(pitch) * fx + np.sin(pitch) * fz)
+    return whole_ship(to_body(fx, fz, pitch)[0], breadth)
 
 
 def campaign_views(campaign, scenario):

@@ -14,14 +14,12 @@ import json
 
 from ..core.hull import build_hull
 from ..core.profile import ThicknessProfile
+from ..node_settings import PROFILE, PROFILE_POINTS
 from ..params import Scenario, names
 
 SCENARIO_RECORD = 'ramming_sim/scenario'
 CAMPAIGN_RECORD = 'ramming_sim/campaign'
 HULL_KEYS = ('outline', 'stem_waterline', 'bow_shoulder', 'cg_hull')
-#: the sim's parameter naming a thickness profile file, and the read-only parameter
-#: (x0, h0, x1, h1, ...) with its points; the same keys in the scenario record
-PROFILE, PROFILE_POINTS = 'ice.thickness_profile', 'ice.thickness_profile_points'
 
 
 def scenario_record(scenario, hull=None, profile=None):

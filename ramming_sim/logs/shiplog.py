@@ -15,6 +15,8 @@ import math
 import numpy as np
 
 from ..control.autopilot import ACCELERATING
+from ..conventions import NS_PER_S as NS
+from ..conventions import core_pitch, pitch_about_y, stamp_ns, world_vx
 from ..core.hull import bow_x, build_hull
 from ..params import Scenario
 from .bag_columns import read_columns
@@ -28,7 +30,6 @@ from .scene import (
     scenario_from_record,
 )
 
-NS = 1_000_000_000
 #: the fields the log takes of each topic (dotted paths of the ROS messages)
 _STAMP_FIELDS = ('header.stamp.sec', 'header.stamp.nanosec')
 _ODOM_FIELDS = ('pose.pose.position.x', 'pose.pose.position.z', 'pose.pose.orientation.y',
@@ -131,8 +132,7 @@ def _run_ups(bag, topics):
 
 def _stamps(columns):
     """ns of the Header stamps of a topic's columns."""
-    return (columns['header.stamp.sec'].astype(np.int64) * NS
-            + columns['header.stamp.nanosec'].astype(np.int64))
+    return stamp_ns(columns['header.stamp.sec'], columns['header.stamp.nanosec'])
 
 
 def from_bag(path):
@@ -152,10 +152,9 @@ def from_bag(path):
     odom = columns['odom']
     if not len(odom['log_time']):
         raise BagError(f'{bag.path}: no {names["odom"]} messages')
-    # core pitch is bow-up (REP 103's is bow-down); vx along the ship's x axis
-    pitch = -2.0 * np.arctan2(odom['pose.pose.orientation.y'], odom['pose.pose.orientation.w'])
-    vx = (np.cos(pitch) * odom['twist.twist.linear.x']
-          - np.sin(pitch) * odom['twist.twist.linear.z'])
+    pitch = core_pitch(pitch_about_y(odom['pose.pose.orientation.y'],
+                                     odom['pose.pose.orientation.w']))
+    vx = world_vx(odom['twist.twist.linear.x'], odom['twist.twist.linear.z'], pitch)
     x, z = odom['pose.pose.position.x'], odom['pose.pose.position.z']
     t_ns = _stamps(odom)
     order = np.lexsort((vx, pitch, z, x, t_ns))

@@ -12,19 +12,19 @@ from rclpy.node import Node
 from std_msgs.msg import Float64, String
 
 from ..control.autopilot import DONE, Autopilot, AutopilotSettings
-from ..control.samples import SamplePairer, odom_vx, rep103_pitch, stamp_ns
+from ..control.samples import SamplePairer
 from ..control.supervision import RateMeter, Watchdog
+from ..conventions import core_pitch, rep103_pitch, seconds, stamp_ns, world_vx
 
 # the core (numba) loads here, before any subscription, not in Autopilot.update at the first
 # sample: that import held the node 2-3 s with odom queueing, so it took the first samples late
 from ..core import ram  # noqa: F401
-from ..node_settings import Setting
-from ..params import Limit
+from ..node_settings import AUTOPILOT_NAME as NODE_NAME
+from ..node_settings import AUTOPILOT_SETTINGS as SETTINGS
 from ..ros import ram_result
 from ..ros.bursts import subscribe_in_bursts
 from ..ros.node_params import CheckedParameters, declare_settings
 from ..ros.topics import Qos
-from .autopilot import NODE_NAME, PARAMETERS
 
 EXIT_LINK_LOST = 3
 #: reliable, deep enough for 10 s of 100 Hz samples while the node is busy
@@ -35,11 +35,6 @@ STOP_CONFIRM_TIMEOUT = 1.0
 #: s wall: how long an exiting node waits for its readers to acknowledge its last results
 RESULTS_ACK_TIMEOUT = 2.0
 SPIN_TIMEOUT = 0.05     # s wall
-
-
-#: the parameters as settings (read at start-up; checked by ramming_sim.ros.node_params)
-SETTINGS = {name: Setting(default, Limit(low, high, unit, description, low_open=False))
-            for name, (default, description, unit, low, high) in PARAMETERS.items()}
 
 
 class AutopilotNode(CheckedParameters, Node):
@@ -109,14 +104,14 @@ class AutopilotNode(CheckedParameters, Node):
             self.get_logger().info(f'odom back after {silence:.1f} s: commanding again')
         stamp = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
         if self.last_stamp is not None and stamp < self.last_stamp and self.new_sim is None:
-            self.new_sim = (f'simulated time went back from {self.last_stamp * 1e-9:.2f} s '
-                            f'to {stamp * 1e-9:.2f} s')
+            self.new_sim = (f'simulated time went back from {seconds(self.last_stamp):.2f} s '
+                            f'to {seconds(stamp):.2f} s')
         self.last_stamp = stamp
         q = msg.pose.pose.orientation
         pitch = rep103_pitch(q.x, q.y, q.z, q.w)
         v = msg.twist.twist.linear
         self._take(self.pairer.odom(stamp, msg.pose.pose.position.x, pitch,
-                                    odom_vx(v.x, v.z, pitch)))
+                                    world_vx(v.x, v.z, core_pitch(pitch))))
 
     def _on_ice(self, msg):
         f = msg.wrench.force

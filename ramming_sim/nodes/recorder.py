@@ -35,6 +35,7 @@ import struct
 import sys
 import time
 
+from ..conventions import stamp_ns
 from ..logs.publication_time import PublicationTime
 from ..logs.sim_epochs import SimEpochs
 from .command_line import refuse, split_ros_args
@@ -84,8 +85,7 @@ def known_topics(namespace='/'):
 def stamp_of(data):
     """Stamp (ns) of CDR ``data`` whose first field is a Time (alone or in a Header)."""
     endian = '<' if data[1] == 1 else '>'
-    sec, nanosec = struct.unpack_from(endian + 'iI', data, 4)
-    return sec * 1_000_000_000 + nanosec
+    return stamp_ns(*struct.unpack_from(endian + 'iI', data, 4))
 
 
 class RecorderNode:
@@ -203,7 +203,7 @@ class RecorderNode:
     def _request_scenario(self):
         from rcl_interfaces.srv import GetParameters
 
-        from ..logs.scene import PROFILE, PROFILE_POINTS
+        from ..node_settings import PROFILE, PROFILE_POINTS
         from ..params import names
         if self._client is None:
             odom = next((t for t in self.subscriptions if t.endswith('/odom')), None)
@@ -229,7 +229,7 @@ class RecorderNode:
         """Keep the values answered; ask for the profile's points next, or write the record."""
         from rclpy.parameter import parameter_value_to_python
 
-        from ..logs.scene import PROFILE, PROFILE_POINTS
+        from ..node_settings import PROFILE, PROFILE_POINTS
         self._scenario_future = None
         if len(response.values) != len(self._names):
             self.node.get_logger().warning(
@@ -246,7 +246,8 @@ class RecorderNode:
 
     def _write_scenario(self, values):
         from ..core.profile import ThicknessProfile
-        from ..logs.scene import PROFILE, PROFILE_POINTS, SCENARIO_RECORD, scenario_record
+        from ..logs.scene import SCENARIO_RECORD, scenario_record
+        from ..node_settings import PROFILE, PROFILE_POINTS
         from ..params import ParameterError, Scenario
         points = values.pop(PROFILE_POINTS, None)
         path = values.pop(PROFILE, None)

@@ -14,10 +14,10 @@ import argparse
 import sys
 import time
 
-from ..control.supervision import StopRequest
 from ..params import Limit, ParameterError
 from ..ros_env import ensure_ament_prefix
 from .command_line import refuse, split_ros_args
+from .stoppable import run_stoppable
 
 NODE_NAME = 'replay'
 CLOCK_TOPIC = '/clock'
@@ -110,9 +110,10 @@ def _checked_node():
     node = Replay(NODE_NAME, automatically_declare_parameters_from_overrides=True)
     try:
         declare_settings(node, {})
-    except ParameterError:
+    except ParameterError as error:
         node.destroy_node()
-        raise
+        raise ParameterError(f'{error}: its settings are the options --rate, --loop, '
+                             '--topics, --delay, --no-clock') from None
     return node
 
 
@@ -145,20 +146,10 @@ def main(argv=None):
         bag.check_ros2(topics)
     except BagError as error:
         return refuse(NODE_NAME, error)
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
-    rclpy.init(args=[NODE_NAME, *ros], signal_handler_options=SignalHandlerOptions.NO)
-    stop = StopRequest().install()
-    node = None
-    try:
-        node = _checked_node()
-        return play(node, bag, topics, args, stop)
-    except ParameterError as error:
-        return refuse(NODE_NAME, f'{error}: its settings are the options --rate, --loop, '
-                                 '--topics, --delay, --no-clock')
-    except BagError as error:
-        return refuse(NODE_NAME, f'{error}; stopped after the readable part')
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+
+    def replay(node, stop):
+        try:
+            return play(node, bag, topics, args, stop)
+        except BagError as error:
+            return refuse(NODE_NAME, f'{error}; stopped after the readable part')
+    return run_stoppable(NODE_NAME, ros, _checked_node, replay)

@@ -36,9 +36,20 @@ def run(argv):
     return run_stoppable('sim', ros_args, _make_node, _spin)
 
 
+def read_profile(path):
+    """The thickness profile of the file ``path``: a bad one is a bad start-up parameter."""
+    from ..logs.thickness_profile import ProfileFormatError, read_thickness_profile
+    from ..node_settings import PROFILE
+    from ..params import ParameterError
+    try:
+        return read_thickness_profile(path, flag=f'{PROFILE}:')
+    except ProfileFormatError as error:
+        raise ParameterError(str(error)) from None
+
+
 def _make_node():
-    from ..ros.sim_node import SimNode
-    return SimNode()
+    from .sim_node import SimNode
+    return SimNode(read_profile)
 
 
 def _spin(node, stop):

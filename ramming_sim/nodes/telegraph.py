@@ -13,10 +13,9 @@ import argparse
 import sys
 
 from ..control.telegraph import ORDERS
+from ..node_settings import TELEGRAPH_NAME as NODE_NAME
 from .command_line import refuse, split_ros_args
 from .stoppable import run_stoppable
-
-NODE_NAME = 'telegraph'
 
 
 def _parser():

@@ -9,30 +9,14 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import Float64
 
-from ..control.telegraph import (
-    DEFAULT_THRUST,
-    ORDERS,
-    UnknownOrderError,
-    parse_order,
-    thrust_table,
-)
-from ..node_settings import Setting
-from ..params import Limit
+from ..control.telegraph import ORDERS, UnknownOrderError, parse_order, thrust_table
+from ..node_settings import TELEGRAPH_NAME as NODE_NAME
+from ..node_settings import TELEGRAPH_SETTINGS as SETTINGS
 from ..ros.node_params import CheckedParameters, declare_settings
-from .telegraph import NODE_NAME
 
 SPIN_TIMEOUT = 0.05         # s wall
 FINAL_WAIT = 0.5            # s wall, for the stop order to leave before the node goes
-THRUST_RANGE = 1.0e8        # N, magnitude allowed in the table
 END_OF_INPUT = None
-#: the parameters (read at start-up; checked by ramming_sim.ros.node_params)
-SETTINGS = {
-    **{order: Setting(DEFAULT_THRUST[order], Limit(
-        -THRUST_RANGE, THRUST_RANGE, 'N', f'thrust_cmd for "{order.replace("_", " ")}", whole '
-        'ship, ahead positive', low_open=False)) for order in ORDERS},
-    'command_period': Setting(0.5, Limit(0.01, 60.0, 's', 'wall period at which the order in '
-                                         'force is repeated', low_open=False)),
-}
 
 
 class TelegraphNode(CheckedParameters, Node):

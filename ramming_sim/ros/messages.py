@@ -7,7 +7,8 @@ none needs a node or ``rclpy.init``, so offline bag writers reuse them.
 :func:`ramming_sim.ros.topics.topic_table` (all but ``diagnostics``, whose
 content is wall-clock statistics of a live node: :func:`diagnostics`).
 
-Conventions (REP 103/105), converted from the core's 2D ones:
+Conventions (REP 103/105), converted from the core's 2D ones by
+:mod:`ramming_sim.conventions`:
 
 - frame ``odom`` (:data:`ODOM_FRAME`): x ahead from the initial ice edge,
   y to port, z up from still water; child ``base_link`` (:data:`BASE_FRAME`)
@@ -29,6 +30,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import ColorRGBA, Float64, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
+from ..conventions import ros_pitch, sec_nanosec, to_body, whole_ship
 from ..core import freeboard, snow_load
 
 ODOM_FRAME = 'odom'
@@ -41,7 +43,7 @@ HULL_COLOUR = ColorRGBA(r=0.8, g=0.1, b=0.1, a=1.0)
 
 def stamp(ns):
     """builtin_interfaces/Time of ``ns`` nanoseconds of simulated time."""
-    sec, nanosec = divmod(int(ns), 1_000_000_000)
+    sec, nanosec = sec_nanosec(ns)
     return Time(sec=sec, nanosec=nanosec)
 
 
@@ -49,20 +51,9 @@ def header(ns, frame=ODOM_FRAME):
     return Header(stamp=stamp(ns), frame_id=frame)
 
 
-def ros_pitch(core_angle):
-    """REP 103 pitch (rad, bow-down positive) of the core's bow-up angle."""
-    return -core_angle
-
-
 def quaternion_about_y(angle):
     """Rotation by ``angle`` rad about +y."""
     return Quaternion(x=0.0, y=math.sin(0.5 * angle), z=0.0, w=math.cos(0.5 * angle))
-
-
-def to_body(x, z, core_angle):
-    """World-frame (x, z) components expressed along the hull axes of a pitched ship."""
-    c, s = math.cos(core_angle), math.sin(core_angle)
-    return c * x + s * z, -s * x + c * z
 
 
 def _world_pose(x, z, core_angle, pose):
@@ -90,10 +81,11 @@ def pitch(sim, ns):
 
 def wrench(per_metre, breadth, core_angle, ns):
     """WrenchStamped in ``base_link`` of a core (fx, fz, bow-up moment) per metre of breadth."""
-    fx, fz = to_body(per_metre[0] * breadth, per_metre[1] * breadth, core_angle)
+    fx, fz = to_body(whole_ship(per_metre[0], breadth), whole_ship(per_metre[1], breadth),
+                     core_angle)
     msg = WrenchStamped(header=header(ns, BASE_FRAME))
     msg.wrench.force = Vector3(x=fx, y=0.0, z=fz)
-    msg.wrench.torque = Vector3(x=0.0, y=-per_metre[2] * breadth, z=0.0)
+    msg.wrench.torque = Vector3(x=0.0, y=ros_pitch(whole_ship(per_metre[2], breadth)), z=0.0)
     return msg
 
 
@@ -118,7 +110,7 @@ def ice_friction(sim, ns):
 
 def thrust(sim, ns):
     """std_msgs/Float64: whole-ship thrust in N the core applied over the last advance."""
-    return Float64(data=sim.sample.thrust * sim.scenario.ship.breadth)
+    return Float64(data=whole_ship(sim.sample.thrust, sim.scenario.ship.breadth))
 
 
 def bow_shoulder_x(sim):

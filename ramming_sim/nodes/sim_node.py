@@ -1,4 +1,4 @@
-"""The ``ramming_sim`` node: steps the physics core on a steady timer and publishes its state.
+"""The ``ramming_sim`` node itself (see :mod:`.sim`): steps the core on a steady timer, publishes.
 
 A thin adapter. Per wall tick the node advances the core by whole publish
 periods (as many as the real-time factor asks, within a wall budget), and
@@ -20,15 +20,15 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 
+from ..conventions import per_metre
 from ..core import NumericalInstabilityError, Simulator
-from ..logs.scene import PROFILE, PROFILE_POINTS
-from ..logs.thickness_profile import ProfileFormatError, read_thickness_profile
+from ..node_settings import PROFILE, PROFILE_POINTS
 from ..params import ParameterError
+from ..ros import messages
+from ..ros.node_params import CheckedParameters, coerce, declare, is_double, validate
+from ..ros.pacing import TICK_BUDGET, Pacer
+from ..ros.topics import DEFAULT_QOS, PublishSchedule, topic_table
 from ..scenario_file import NODE_NAME
-from . import messages
-from .node_params import CheckedParameters, coerce, declare, is_double, validate
-from .pacing import TICK_BUDGET, Pacer
-from .topics import DEFAULT_QOS, PublishSchedule, topic_table
 
 #: wall period of the stepping timer (s)
 TICK_PERIOD = 0.01
@@ -38,33 +38,22 @@ SIM_TIME_REFUSED = ('use_sim_time: the sim node is the clock source and cannot r
                     'simulated time; leave use_sim_time false for it')
 
 
-def load_profile(path):
-    """The :class:`~ramming_sim.core.profile.ThicknessProfile` of the file ``path``, or None.
-
-    None for ''; a file that gives no profile is a :class:`ParameterError`
-    naming the parameter, as any bad start-up parameter.
-    """
-    if not path:
-        return None
-    try:
-        return read_thickness_profile(path, flag=f'{PROFILE}:')
-    except ProfileFormatError as error:
-        raise ParameterError(str(error)) from None
-
-
 class SimNode(CheckedParameters, Node):
     """Owns one :class:`Simulator`; converts its state to ROS messages.
 
     A set_parameters request is checked value by value first
     (:class:`CheckedParameters`), then as a whole (:meth:`_check`).
+    ``read_profile(path)``: the :class:`~ramming_sim.core.profile.ThicknessProfile`
+    of the file that ``ice.thickness_profile`` names (a :class:`ParameterError`
+    if it gives none); the executable passes the log reader's.
     """
 
-    def __init__(self):
+    def __init__(self, read_profile):
         super().__init__(NODE_NAME, automatically_declare_parameters_from_overrides=True)
         if self.get_parameter('use_sim_time').value:
             raise ParameterError(SIM_TIME_REFUSED)
         self.values, scenario = declare(self)
-        self.profile = load_profile(self.values[PROFILE])
+        self.profile = read_profile(self.values[PROFILE]) if self.values[PROFILE] else None
         if self.profile is not None:
             # what the file held, for the recorder's scenario record (the file may change)
             self.declare_parameter(
@@ -155,7 +144,7 @@ class SimNode(CheckedParameters, Node):
         self._expire_command()
         self.applied = self._applied_thrust()
         try:
-            self.sim.advance(n, self.applied / self.sim.scenario.ship.breadth)
+            self.sim.advance(n, per_metre(self.applied, self.sim.scenario.ship.breadth))
         except NumericalInstabilityError as error:
             self.fault = str(error)
             self.get_logger().error(f'{error}; stepping stops until ~/reset')
