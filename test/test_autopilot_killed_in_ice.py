@@ -182,7 +182,11 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
         first_contact = next(stamp for stamp, fx in contacts if fx != 0.0)
         lost = [stamp for stamp, fx in contacts if stamp >= first_contact and fx == 0.0]
         assert not lost, f'no contact at {lost[0] * 1e-9:.2f} s'
-        assert first_contact < killed_at
+        # in contact at the kill: the autopilot said 'ramming' (its first touching sample)
+        # before it; killed_at, the watch's newest /clock then, is only a lower bound of the
+        # sim's time at the kill (under load it trailed the first contact by 1 s), so the
+        # contact is bounded by the pause
+        assert first_contact < paused_at
         # the new autopilot, with the sim paused: no odom, so not a single order
         old_subscriptions = _endpoints(watch, '/odom', False)
         old_ice = _endpoints(watch, '/ice_force', False)

@@ -4,10 +4,11 @@ import signal
 import time
 
 import pytest
-from ros_helpers import RECORDING_QOS, Probe, start_node, stop_node
+from ros_helpers import Probe, start_node, stop_node
 from std_msgs.msg import Float64
 
 from ramming_sim.logs.bag_reader import Bag
+from ramming_sim.ros.topics import Qos
 
 pytestmark = pytest.mark.ros
 BURST = 20000           # messages published while the recorder is held
@@ -27,8 +28,10 @@ def test_sigint_in_a_backlog_writes_every_message_received(ros_env, tmp_path):
                                        '-p', f'queue_depth:={4 * BURST}'], ros_env, log)
     probe = Probe('drain_probe')
     try:
+        # a writer history deeper than the burst: reliable KEEP_LAST overwrites samples not
+        # yet acknowledged, so a shallower one loses messages whenever the recorder is slow
         publisher = probe.node.create_publisher(Float64, '/thrust_cmd',
-                                                RECORDING_QOS.profile())
+                                                Qos(depth=2 * BURST).profile())
         assert probe.spin_until(lambda: publisher.get_subscription_count() > 0, 60.0), \
             log.read_text()
         for k in range(BURST):
