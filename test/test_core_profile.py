@@ -88,6 +88,12 @@ def test_profile_csv_in_both_layouts(tmp_path):
         '4.0,106.0,5.0,0.0,0.0,1000,4.0\n')
     profile = read_thickness_profile(monitoring)
     assert profile.x.tolist() == [0.0, 2.0, 4.0] and profile.h.tolist() == [3.0, 3.5, 4.0]
+    # the EM sensor reads snow + ice: the plate under 0.5 m of snow is the rest
+    assert read_thickness_profile(monitoring, snow=0.5).h.tolist() == [2.5, 3.0, 3.5]
+    assert read_thickness_profile(plain, snow=0.5).at(25.0) == pytest.approx(3.5)
+    with pytest.raises(ProfileFormatError, match=r'an EM reading of 3 m \(snow \+ ice\) is not '
+                                                 r'above the snow, ice.snow_thickness = 3 m'):
+        read_thickness_profile(monitoring, snow=3.0)
     bad = tmp_path / 'bad.csv'
     bad.write_text('x [m],thickness\n0,3\n')
     with pytest.raises(ProfileFormatError, match='header'):

@@ -99,7 +99,8 @@ def run(args):
         from ..logs.thickness_profile import read_thickness_profile
         profile = read_thickness_profile(
             profile_path, '--thickness-profile' if args.thickness_profile
-            else f'{args.config or "the scenario file"}: ice.thickness_profile:')
+            else f'{args.config or "the scenario file"}: ice.thickness_profile:',
+            scenario.ice.snow_thickness)
     if args.history:
         new_file(args.history, '--history', args.overwrite)
     if args.figures:

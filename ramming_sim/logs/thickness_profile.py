@@ -6,8 +6,10 @@ electromagnetic-sensor column becomes the profile: each reading above 0 m
 (0 is open water) at the sensor's furthest position so far (a ship that
 backs off re-reads ice it has seen; the positions are the centre of
 gravity's, the sensor's offset is a constant shift), with x measured from
-the first reading. The result is a
-:class:`~ramming_sim.core.profile.ThicknessProfile` for the simulator.
+the first reading. The EM sensor reads snow + ice, so the scenario's snow
+depth is taken off each reading (the ice is what the plate is made of). The
+result is a :class:`~ramming_sim.core.profile.ThicknessProfile` of the ice
+for the simulator.
 """
 
 import csv
@@ -25,18 +27,19 @@ class ProfileFormatError(UserError):
     """A CSV that gives no thickness profile; the message is one line."""
 
 
-def read_thickness_profile(path, flag='--thickness-profile'):
+def read_thickness_profile(path, flag='--thickness-profile', snow=0.0):
     """The :class:`ThicknessProfile` of a profile CSV or of a monitoring CSV's EM column.
 
+    ``snow``: the snow depth (m) on the plate, taken off each EM reading.
     Errors name ``flag`` and the file.
     """
     try:
-        return _read(path)
+        return _read(path, snow)
     except ProfileFormatError as error:
         raise ProfileFormatError(f'{flag} {error}') from None
 
 
-def _read(path):
+def _read(path, snow):
     try:
         with open(path, newline='', encoding='utf-8') as stream:
             rows = (row for row in csv.reader(stream) if row)
@@ -47,6 +50,10 @@ def _read(path):
         raise ProfileFormatError(f'{path}: cannot read: {error}') from None
     if monitoring:
         x, h = _monitoring_profile(path)
+        if snow > 0.0 and h.min() <= snow:
+            raise ProfileFormatError(f'{path}: an EM reading of {h.min():g} m (snow + ice) is '
+                                     f'not above the snow, ice.snow_thickness = {snow:g} m')
+        h = h - snow
     elif header[:2] == PROFILE_COLUMNS:
         try:
             x, h = np.array([[float(r[0]), float(r[1])] for r in body]).reshape(-1, 2).T

@@ -36,13 +36,16 @@ def run(argv):
     return run_stoppable('sim', ros_args, _make_node, _spin)
 
 
-def read_profile(path):
-    """The thickness profile of the file ``path``: a bad one is a bad start-up parameter."""
+def read_profile(path, snow):
+    """The thickness profile of the file ``path`` under ``snow`` m of snow.
+
+    A file that gives none is a bad start-up parameter.
+    """
     from ..logs.thickness_profile import ProfileFormatError, read_thickness_profile
     from ..node_settings import PROFILE
     from ..params import ParameterError
     try:
-        return read_thickness_profile(path, flag=f'{PROFILE}:')
+        return read_thickness_profile(path, f'{PROFILE}:', snow)
     except ProfileFormatError as error:
         raise ParameterError(str(error)) from None
 

@@ -43,9 +43,10 @@ class SimNode(CheckedParameters, Node):
 
     A set_parameters request is checked value by value first
     (:class:`CheckedParameters`), then as a whole (:meth:`_check`).
-    ``read_profile(path)``: the :class:`~ramming_sim.core.profile.ThicknessProfile`
-    of the file that ``ice.thickness_profile`` names (a :class:`ParameterError`
-    if it gives none); the executable passes the log reader's.
+    ``read_profile(path, snow)``: the :class:`~ramming_sim.core.profile.ThicknessProfile`
+    of the ice of the file that ``ice.thickness_profile`` names, under the
+    start-up ``ice.snow_thickness`` (a :class:`ParameterError` if it gives
+    none); the executable passes the log reader's.
     """
 
     def __init__(self, read_profile):
@@ -53,7 +54,8 @@ class SimNode(CheckedParameters, Node):
         if self.get_parameter('use_sim_time').value:
             raise ParameterError(SIM_TIME_REFUSED)
         self.values, scenario = declare(self)
-        self.profile = read_profile(self.values[PROFILE]) if self.values[PROFILE] else None
+        self.profile = (read_profile(self.values[PROFILE], scenario.ice.snow_thickness)
+                        if self.values[PROFILE] else None)
         if self.profile is not None:
             # what the file held, for the recorder's scenario record (the file may change)
             self.declare_parameter(
