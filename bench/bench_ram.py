@@ -23,7 +23,7 @@ import numpy as np
 
 from ramming_sim.cli.scenario_args import NODE_SETTINGS
 from ramming_sim.core.contact import detect_floe_contacts
-from ramming_sim.core.ram import SAMPLE_PERIOD, run_campaign
+from ramming_sim.core.ram import SAMPLE, SAMPLE_PERIOD, campaign_steps, run_campaign
 from ramming_sim.core.simulator import Simulator
 from ramming_sim.core.step import _contacts, _failure, _forces, _impulses, _integrate
 from ramming_sim.models import PRESETS
@@ -79,21 +79,16 @@ def copy_data(d):
     return type(d)(*(np.copy(a) for a in d))
 
 
-class Snapshots:
-    """A campaign recorder that keeps a copy of the state every SNAPSHOT_SAMPLES samples."""
-
-    def __init__(self):
-        self.states = []
-        self.model = None
-        self._count = 0
-
-    def ram_started(self, sim, index):
-        self.model = sim.model
-
-    def sample(self, sim):
-        self._count += 1
-        if self._count % SNAPSHOT_SAMPLES == 0:
-            self.states.append(copy_data(sim.data))
+def snapshots(scenario):
+    """(model, a copy of the state every SNAPSHOT_SAMPLES samples) of a one-ram campaign."""
+    sim = Simulator(scenario)
+    states, samples = [], 0
+    for kind, _ in campaign_steps(sim, THRUST, 1):
+        if kind == SAMPLE:
+            samples += 1
+            if samples % SNAPSHOT_SAMPLES == 0:
+                states.append(copy_data(sim.data))
+    return sim.model, states
 
 
 def prefix_costs(model, states):
@@ -201,9 +196,8 @@ def main():
           f'costs {python / steps * 1e6:.1f} us/step (CPU)')
     per_step = timings['campaign'][1] / steps
 
-    recorder = Snapshots()
-    run_campaign(scenario, THRUST, 1, recorder)
-    print_stages(prefix_costs(recorder.model, recorder.states), recorder.states, per_step)
+    model, states = snapshots(scenario)
+    print_stages(prefix_costs(model, states), states, per_step)
     return 0
 
 

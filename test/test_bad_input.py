@@ -28,7 +28,6 @@ import pytest
 from ros_helpers import run_node
 
 from ramming_sim.cli.main import main
-from ramming_sim.core.ram import run_campaign
 from ramming_sim.logs.bag_reader import Bag
 from ramming_sim.logs.offline import CampaignBagRecorder
 from ramming_sim.logs.scene import SCENARIO_RECORD
@@ -86,7 +85,7 @@ def real_bag(tmp_path_factory):
     path = tmp_path_factory.mktemp('real') / 'run'
     recorder = CampaignBagRecorder(str(path), SCENARIO)
     try:
-        run_campaign(SCENARIO, 40.0e3, 1, recorder)
+        recorder.run(SCENARIO, 40.0e3, 1)
     finally:
         recorder.close()
     return path / 'run_0.mcap'

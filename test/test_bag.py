@@ -18,7 +18,6 @@ from std_msgs.msg import Float64
 import yaml
 
 from ramming_sim.core.hull import build_hull
-from ramming_sim.core.ram import run_campaign
 from ramming_sim.logs.bag_reader import Bag, BagError
 from ramming_sim.logs.bag_writer import BagExistsError, BagWriter
 from ramming_sim.logs.offline import CampaignBagRecorder, absolute
@@ -43,7 +42,7 @@ def campaign_bag(tmp_path_factory):
     path = tmp_path_factory.mktemp('bags') / 'campaign'
     recorder = CampaignBagRecorder(str(path), SCENARIO)
     try:
-        campaign = run_campaign(SCENARIO, THRUST, 2, recorder)
+        campaign = recorder.run(SCENARIO, THRUST, 2)
     finally:
         recorder.close()
     return path, campaign

@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 from ramming_sim.cli.main import main
-from ramming_sim.core.ram import run_campaign
 from ramming_sim.logs import plots, report
 from ramming_sim.logs.monitoring import COLUMNS
 from ramming_sim.logs.offline import CampaignBagRecorder
@@ -36,7 +35,7 @@ def run(tmp_path_factory):
     path = tmp_path_factory.mktemp('report') / 'run'
     recorder = CampaignBagRecorder(str(path), SCENARIO)
     try:
-        campaign = run_campaign(SCENARIO, 40.0e3, 2, recorder)
+        campaign = recorder.run(SCENARIO, 40.0e3, 2)
     finally:
         recorder.close()
     log = from_bag(str(path))

@@ -112,8 +112,9 @@ def run(args):
             args.bag, scenario, overwrite=args.overwrite,
             profile=None if profile is None else (profile_path, profile))
     try:
-        campaign = run_campaign(scenario, args.thrust * 1e3, args.rams, recorder,
-                                keep_frames=bool(args.figures), profile=profile)
+        run = run_campaign if recorder is None else recorder.run
+        campaign = run(scenario, args.thrust * 1e3, args.rams, keep_frames=bool(args.figures),
+                       profile=profile)
     except NumericalInstabilityError as error:
         print(f'ramming-sim campaign: {error}', file=sys.stderr)
         return 3

@@ -127,17 +127,22 @@ HISTORY_FIELDS = ('t', 'x', 'z', 'pitch', 'speed', 'contact_fx', 'contact_fz',
                   'friction_fx', 'friction_fz', 'floes')
 
 
-def run_ram(sim, thrust, index, previous_arrival, history, recorder=None, frames=None):
-    """One ram from the start state to its end (see :class:`RamEnd`).
+#: what the steps of a ram yield: the ship placed at the ram's start; a sample taken
+RAM_START, SAMPLE = 'ram_start', 'sample'
 
-    ``recorder``, if given, gets ``ram_started(sim, index)`` and then
-    ``sample(sim)`` after every sample: a sink for logs, not a control path.
-    ``frames``, if a list, receives a :class:`Frame` every ``FRAME_PERIOD``.
+
+def ram_steps(sim, thrust, index, previous_arrival, history, frames=None):
+    """One ram from the start state to its end (see :class:`RamEnd`), step by step.
+
+    A generator: it yields :data:`RAM_START` once the ship is placed, then
+    :data:`SAMPLE` after every sample, the simulator holding that state (a bag
+    writer takes it then: the core calls no writer), and returns the ram's
+    :class:`RamResult` (:func:`finish` gives it). ``frames``, if a list,
+    receives a :class:`Frame` every ``FRAME_PERIOD``.
     """
     sim.clear_floes()
     sim.place_ship_for_ram()
-    if recorder is not None:
-        recorder.ram_started(sim, index)
+    yield RAM_START
     steps = max(int(round(SAMPLE_PERIOD / sim.model.dt)), 1)
     per_frame = max(int(round(FRAME_PERIOD / SAMPLE_PERIOD)), 1)
     start = sim.time
@@ -153,8 +158,7 @@ def run_ram(sim, thrust, index, previous_arrival, history, recorder=None, frames
         stem = bow_x(pose, sim.hull.stem_waterline)
         ledger.update(sim.time, stem, pose[2], vel[0], sample.plate_touching,
                       sample.floe_touching, [b.time for b in breaks])
-        if recorder is not None:
-            recorder.sample(sim)
+        yield SAMPLE
         if frames is not None and n % per_frame == 0:
             frames.append(frame(sim, start))
         history.append((sim.time, pose[0], pose[1], pose[2],
@@ -171,23 +175,61 @@ def run_ram(sim, thrust, index, previous_arrival, history, recorder=None, frames
                      events=ledger.close(sim.time, stem))
 
 
-def run_campaign(scenario, thrust, rams, recorder=None, keep_frames=False, profile=None):
-    """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth).
+def finish(steps, sink=None):
+    """Run the generator ``steps`` to its end, handing ``sink`` (if any) all it yields.
 
-    ``profile``: the ice's thickness along the track
-    (:class:`~ramming_sim.core.profile.ThicknessProfile`), else the scenario's.
+    Returns what the generator returns.
     """
-    sim = Simulator(scenario, profile)
+    while True:
+        try:
+            item = next(steps)
+        except StopIteration as done:
+            return done.value
+        if sink is not None:
+            sink(item)
+
+
+def run_ram(sim, thrust, index, previous_arrival, history, frames=None):
+    """One ram (:func:`ram_steps`) run to its end: its :class:`RamResult`."""
+    return finish(ram_steps(sim, thrust, index, previous_arrival, history, frames))
+
+
+def campaign_steps(sim, thrust, rams, keep_frames=False):
+    """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth), step by step.
+
+    A generator of (what :func:`ram_steps` yields, ram index); it returns the
+    :class:`Campaign`.
+    """
     campaign = Campaign()
     previous = None
     for index in range(1, rams + 1):
         frames = [] if keep_frames else None
-        result = run_ram(sim, thrust, index, previous, campaign.history, recorder, frames)
+        result = yield from _indexed(
+            ram_steps(sim, thrust, index, previous, campaign.history, frames), index)
         campaign.rams.append(result)
         if keep_frames:
             campaign.frames.append(frames)
         previous = result.arrival_point
     return campaign
+
+
+def _indexed(steps, index):
+    """(what ``steps`` yields, ``index``); returns what ``steps`` returns."""
+    while True:
+        try:
+            kind = next(steps)
+        except StopIteration as done:
+            return done.value
+        yield kind, index
+
+
+def run_campaign(scenario, thrust, rams, keep_frames=False, profile=None):
+    """``rams`` consecutive rams (:func:`campaign_steps`) on a new simulator.
+
+    ``profile``: the ice's thickness along the track
+    (:class:`~ramming_sim.core.profile.ThicknessProfile`), else the scenario's.
+    """
+    return finish(campaign_steps(Simulator(scenario, profile), thrust, rams, keep_frames))
 
 
 def _rounded(value):

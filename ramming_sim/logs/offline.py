@@ -1,7 +1,8 @@
 """The campaign's bag: the sim node's topics written from the core, with no ROS process.
 
-:class:`CampaignBagRecorder` is the ``recorder`` of
-:func:`ramming_sim.core.ram.run_campaign`: after every 0.01 s sample it writes
+:class:`CampaignBagRecorder` runs a campaign (:meth:`CampaignBagRecorder.run`,
+the core's :func:`~ramming_sim.core.ram.campaign_steps`, which calls no
+writer) and takes what its steps yield: after every 0.01 s sample it writes
 the topics the publish schedule of :mod:`ramming_sim.ros.topics` makes due at
 that step, built by :mod:`ramming_sim.ros.messages` and stamped in simulated
 time, exactly as the live ``sim`` node publishes them (the wall-clock
@@ -11,6 +12,8 @@ file rebuilds the scene; the ram start times go in at the end.
 
 from rclpy.serialization import serialize_message
 
+from ..core import Simulator
+from ..core.ram import RAM_START, campaign_steps, finish
 from ..ros.messages import build
 from ..ros.topics import PublishSchedule, topic_table
 from .bag_writer import BagWriter
@@ -47,6 +50,18 @@ class CampaignBagRecorder:
 
     def _stamp(self, step):
         return int(round(step * self.dt * 1e9))
+
+    def run(self, scenario, thrust, rams, keep_frames=False, profile=None):
+        """:func:`~ramming_sim.core.ram.run_campaign`, every step written: its Campaign."""
+        sim = Simulator(scenario, profile)
+
+        def take(item):
+            kind, index = item
+            if kind == RAM_START:
+                self.ram_started(sim, index)
+            else:
+                self.sample(sim)
+        return finish(campaign_steps(sim, thrust, rams, keep_frames), take)
 
     def ram_started(self, sim, index):
         """Remember where ram ``index`` starts (the stamp of the state it starts from)."""
