@@ -88,8 +88,8 @@ def stamp_of(data):
     return stamp_ns(*struct.unpack_from(endian + 'iI', data, 4))
 
 
-class RecorderNode:
-    """Subscriptions, their bag channels and the scenario record of one recording."""
+class Recording:
+    """One recording by the recorder node: its subscriptions, bag channels and scenario record."""
 
     def __init__(self, node, writer, topics, depth):
         from ..logs.schemas import first_field_type
@@ -292,7 +292,7 @@ def record(node, stop):
     except BagWriteError as error:
         return refuse(NODE_NAME, f'output = {error}')
     topics = [node.resolve_topic_name(t, only_expand=True) for t in value['topics']]
-    recorder = RecorderNode(node, writer, topics, value['queue_depth'])
+    recorder = Recording(node, writer, topics, value['queue_depth'])
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     node.get_logger().info(f'recording {len(value["topics"])} topics to {writer.path}')
