@@ -138,7 +138,10 @@ class TestOpenWaterNode:
             probe.subscribe(topic.name, topic.type)
         probe.spin_for(0.5)
         probe.clear()
-        probe.spin_for(5.0)     # 10 s of simulated time
+        # 10 s of simulated time (5 s of wall time when the machine keeps up)
+        odom = probe.received['odom']
+        assert probe.spin_until(lambda: odom and seconds(odom[-1][1].header.stamp)
+                                - seconds(odom[0][1].header.stamp) >= 10.0, 60.0)
         assert probe.set_parameter(NODE, 'sim.real_time_factor', 5.0).successful
         for name in HEADER_TOPICS:
             msgs = probe.messages(name)
