@@ -134,15 +134,16 @@ RAM_START, SAMPLE = 'ram_start', 'sample'
 def ram_steps(sim, thrust, index, previous_arrival, history, frames=None):
     """One ram from the start state to its end (see :class:`RamEnd`), step by step.
 
-    A generator: it yields :data:`RAM_START` once the ship is placed, then
-    :data:`SAMPLE` after every sample, the simulator holding that state (a bag
-    writer takes it then: the core calls no writer), and returns the ram's
+    A generator: it yields (:data:`RAM_START`, ``index``) once the ship is
+    placed, then (:data:`SAMPLE`, ``index``) after every sample, the simulator
+    holding that state (a bag writer takes it then: the core calls no writer),
+    and returns the ram's
     :class:`RamResult` (:func:`finish` gives it). ``frames``, if a list,
     receives a :class:`Frame` every ``FRAME_PERIOD``.
     """
     sim.clear_floes()
     sim.place_ship_for_ram()
-    yield RAM_START
+    yield RAM_START, index
     steps = max(int(round(SAMPLE_PERIOD / sim.model.dt)), 1)
     per_frame = max(int(round(FRAME_PERIOD / SAMPLE_PERIOD)), 1)
     start = sim.time
@@ -158,7 +159,7 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None):
         stem = bow_x(pose, sim.hull.stem_waterline)
         ledger.update(sim.time, stem, pose[2], vel[0], sample.plate_touching,
                       sample.floe_touching, [b.time for b in breaks])
-        yield SAMPLE
+        yield SAMPLE, index
         if frames is not None and n % per_frame == 0:
             frames.append(frame(sim, start))
         history.append((sim.time, pose[0], pose[1], pose[2],
@@ -197,30 +198,19 @@ def run_ram(sim, thrust, index, previous_arrival, history, frames=None):
 def campaign_steps(sim, thrust, rams, keep_frames=False):
     """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth), step by step.
 
-    A generator of (what :func:`ram_steps` yields, ram index); it returns the
+    A generator of what each ram's :func:`ram_steps` yields; it returns the
     :class:`Campaign`.
     """
     campaign = Campaign()
     previous = None
     for index in range(1, rams + 1):
         frames = [] if keep_frames else None
-        result = yield from _indexed(
-            ram_steps(sim, thrust, index, previous, campaign.history, frames), index)
+        result = yield from ram_steps(sim, thrust, index, previous, campaign.history, frames)
         campaign.rams.append(result)
         if keep_frames:
             campaign.frames.append(frames)
         previous = result.arrival_point
     return campaign
-
-
-def _indexed(steps, index):
-    """(what ``steps`` yields, ``index``); returns what ``steps`` returns."""
-    while True:
-        try:
-            kind = next(steps)
-        except StopIteration as done:
-            return done.value
-        yield kind, index
 
 
 def run_campaign(scenario, thrust, rams, keep_frames=False, profile=None):
