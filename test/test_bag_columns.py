@@ -99,8 +99,9 @@ def test_fixed_layouts_are_cut_from_the_bytes_with_the_decoded_values(tmp_path, 
     fields = {'/odom': ODOM, '/ice_force': WRENCH, '/thrust': ('data',), '/silent': ('data',)}
     calls = _decodes(bag, monkeypatch)
     read = read_columns(bag, fields)
-    # each fixed topic decodes its first message twice (to learn the layout, to check it)
-    assert len(calls) == 6 and len(read['/silent']['data']) == 0
+    # each fixed topic decodes its first message once: mcap_ros2's decoding, from which
+    # the layout is learnt and against which the columns' first row is checked
+    assert len(calls) == 3 and len(read['/silent']['data']) == 0
     assert read['/odom']['header.stamp.sec'].dtype == np.int32
     _assert_columns_equal_decoding(bag, fields)
 
@@ -125,7 +126,7 @@ def test_padding_bytes_that_differ_keep_the_fixed_layout(tmp_path, monkeypatch):
     fields = {'/odom': ODOM, '/ice_force': WRENCH}
     calls = _decodes(bag, monkeypatch)
     read_columns(bag, fields)
-    assert len(calls) == 4
+    assert len(calls) == 2
     _assert_columns_equal_decoding(bag, fields)
 
 

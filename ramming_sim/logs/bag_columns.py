@@ -62,7 +62,7 @@ def _fixed(bag, messages, names):
     if not messages:
         return {name: np.zeros(0) for name in names}
     first = messages[0]
-    fast = bag.fixed_layout(first)
+    fast, reference = bag.fixed_layout(first)
     found = None if fast is None else fast.layout(first.data)
     if found is None:
         return None
@@ -85,7 +85,6 @@ def _fixed(bag, messages, names):
         kind, offset = offsets[name]
         width = np.dtype(kind).itemsize
         columns[name] = matrix[:, offset:offset + width].copy().view(kind).ravel()
-    reference = bag.decode(first)
     if not all(_same(columns[name][0].item(), get_field(reference, name)) for name in names):
         return None
     return columns

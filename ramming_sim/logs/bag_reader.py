@@ -239,14 +239,16 @@ class Bag:
                            f'({type(error).__name__}: {error})') from None
 
     def fixed_layout(self, message):
-        """The fixed-layout decoder its topic learnt from ``message`` (decoding it), or None.
+        """(fixed-layout decoder or None, the message object): ``message`` decoded.
 
-        Only topics of the types below (:data:`_FAST_LAYOUTS`) whose first
-        message decoded alike both ways have one.
+        The decoder is the one its topic learnt, from this message if it is the
+        topic's first (then the object is mcap_ros2's decoding). Only topics of
+        the types below (:data:`_FAST_LAYOUTS`) whose first message decoded
+        alike both ways have one.
         """
-        self.decode(message)
+        decoded = self.decode(message)
         fast = self._fast[message.topic]
-        return fast if fast is not None and fast.classes is not None else None
+        return (fast if fast is not None and fast.classes is not None else None), decoded
 
     def decoded(self, topics=None):
         """(topic, log_time ns, message object) in log-time order, optionally of ``topics``."""
