@@ -10,11 +10,9 @@ time, exactly as the live ``sim`` node publishes them (the wall-clock
 file rebuilds the scene; the ram start times go in at the end.
 """
 
-from rclpy.serialization import serialize_message
-
 from ..core import Simulator
 from ..core.ram import RAM_START, campaign_steps, finish
-from ..ros.messages import build
+from ..ros.messages import build_serialized
 from ..ros.topics import PublishSchedule, topic_table
 from .bag_writer import BagWriter
 from .scene import CAMPAIGN_RECORD, SCENARIO_RECORD, campaign_record, scenario_record
@@ -74,7 +72,7 @@ class CampaignBagRecorder:
         self.thrust = sim.sample.thrust
         for topic in self.schedule.due(step):
             self.writer.write(absolute(topic.name),
-                              ns, serialize_message(build(topic.name, sim, ns)))
+                              ns, build_serialized(topic.name, sim, ns))
 
     def close(self):
         """Finish the bag with the ram start times; after a failed write, leave it as it is."""

@@ -26,6 +26,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, Quaternion, Vector3, WrenchStamped
 from nav_msgs.msg import Odometry
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import ColorRGBA, Float64, Header
 from visualization_msgs.msg import Marker, MarkerArray
@@ -189,3 +190,8 @@ BUILDERS = {
 def build(name, sim, ns):
     """The message of topic ``name`` for the simulator's current state, stamped ``ns``."""
     return BUILDERS[name](sim, ns)
+
+
+def build_serialized(name, sim, ns):
+    """:func:`build`'s message as the CDR bytes a publisher sends (rclpy's serializer)."""
+    return serialize_message(build(name, sim, ns))
