@@ -39,6 +39,9 @@ def test_variation_is_the_same_for_a_seed_whatever_the_order_of_queries():
 def test_profile_interpolates_and_refuses_bad_points():
     profile = ThicknessProfile([0.0, 10.0, 20.0], [3.0, 5.0, 4.0])
     assert profile.at(5.0) == 4.0 and profile.at(-3.0) == 3.0 and profile.at(99.0) == 4.0
+    assert profile.flat() == [0.0, 3.0, 10.0, 5.0, 20.0, 4.0]
+    again = ThicknessProfile.from_flat(profile.flat())
+    assert again.x.tolist() == profile.x.tolist() and again.h.tolist() == profile.h.tolist()
     for x, h in (([0.0, 0.0], [3.0, 4.0]), ([0.0, 1.0], [3.0, 0.0]), ([0.0], [math.nan]),
                  ([], [])):
         with pytest.raises(ValueError):

@@ -44,6 +44,15 @@ class ThicknessProfile:
         object.__setattr__(self, 'x', x)
         object.__setattr__(self, 'h', h)
 
+    def flat(self):
+        """The points as one list x0, h0, x1, h1, ... (a ROS double-array parameter)."""
+        return [float(v) for point in zip(self.x, self.h) for v in point]
+
+    @classmethod
+    def from_flat(cls, values):
+        """The profile of :meth:`flat`'s list."""
+        return cls(values[0::2], values[1::2])
+
     def at(self, x):
         """Thickness (m) at ``x``: linear between points, the end values beyond them."""
         return float(np.interp(x, self.x, self.h))

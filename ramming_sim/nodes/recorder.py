@@ -254,8 +254,7 @@ class Recording:
         try:
             scenario = Scenario().with_values({n: v for n, v in values.items()
                                                if isinstance(v, (int, float))})
-            profile = None if not points else (path or '', ThicknessProfile(points[0::2],
-                                                                            points[1::2]))
+            profile = None if not points else (path or '', ThicknessProfile.from_flat(points))
         except (ParameterError, ValueError) as error:
             self.node.get_logger().warning(f'scenario of the sim refused ({error}): no record')
         else:

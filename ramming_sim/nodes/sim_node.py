@@ -59,7 +59,7 @@ class SimNode(CheckedParameters, Node):
         if self.profile is not None:
             # what the file held, for the recorder's scenario record (the file may change)
             self.declare_parameter(
-                PROFILE_POINTS, [v for p in zip(self.profile.x, self.profile.h) for v in p],
+                PROFILE_POINTS, self.profile.flat(),
                 ParameterDescriptor(name=PROFILE_POINTS, read_only=True,
                                     description=f'the points of {PROFILE}: x0, h0, x1, h1, '
                                                 '... [m]'))
