@@ -59,10 +59,10 @@ TIME_BASE = '/odom'
 #: rmw's placeholders for the node of an endpoint whose node is not yet discovered
 #: (rmw_dds_common's graph cache)
 UNKNOWN_NODE = ('_NODE_NAME_UNKNOWN_', '_NODE_NAMESPACE_UNKNOWN_')
-#: relative, as the autopilot names them: resolved in the recorder's namespace
+#: relative, as the autopilot names them: resolved in the recorder's namespace (and its
+#: ram results, ros/ram_result.py)
 AUTOPILOT_TOPICS = (('thrust_cmd', 'std_msgs/msg/Float64', False),
-                    ('autopilot/phase', 'std_msgs/msg/String', True),   # transient local
-                    ('autopilot/ram', 'diagnostic_msgs/msg/DiagnosticStatus', True))
+                    ('autopilot/phase', 'std_msgs/msg/String', True))   # transient local
 _STAMP_FIRST = ('std_msgs/Header', 'builtin_interfaces/Time')
 
 
@@ -74,11 +74,14 @@ def known_topics(namespace='/'):
     """
     from ..logs.offline import absolute
     from ..logs.schemas import type_name_of
+    from ..ros import ram_result
     from ..ros.topics import topic_table
     known = {absolute(t.name, namespace): (type_name_of(t.type), t.qos.transient_local)
              for t in topic_table()}
+    autopilot = AUTOPILOT_TOPICS + ((ram_result.TOPIC, ram_result.TYPE_NAME,
+                                     ram_result.QOS.transient_local),)
     known.update({absolute(name, namespace): (type_name, latched)
-                  for name, type_name, latched in AUTOPILOT_TOPICS})
+                  for name, type_name, latched in autopilot})
     return known
 
 
