@@ -154,78 +154,18 @@ def _signal_group(process, number):
         pass
 
 
-class Graph:
-    """The demo's own short-lived ROS node: watches the graph, sets the sim's real-time factor."""
+def _wait(graph, processes, what, ready):
+    """Spin the graph until ``ready(node)`` while every process runs; DemoError on a timeout."""
+    from ..nodes.demo_graph import GraphTimeoutError
+    try:
+        graph.wait(ready, lambda: processes.check_running(processes.children), READY_TIMEOUT)
+    except GraphTimeoutError:
+        raise DemoError(f'{what} not within {READY_TIMEOUT:g} s') from None
 
-    def __init__(self):
-        from rcl_interfaces.srv import SetParameters
-        import rclpy
-        from rclpy.context import Context
-        from rclpy.executors import SingleThreadedExecutor
 
-        self.context = Context()
-        rclpy.init(context=self.context, args=[])
-        self.node = rclpy.create_node('ramming_demo', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.client = self.node.create_client(SetParameters, '/ramming_sim/set_parameters')
-        self._follow()
-
-    def _follow(self):
-        """Take the autopilot's ram results and phase and the sim's time, from the start on."""
-        from diagnostic_msgs.msg import DiagnosticStatus
-        from rosgraph_msgs.msg import Clock
-        from std_msgs.msg import String
-
-        from ..conventions import seconds, stamp_ns
-        from ..ros import ram_result
-        from ..ros.topics import CLOCK_QOS, Qos
-        self.results, self.phase, self.sim_time = [], '', 0.0
-
-        def on_clock(msg):
-            self.sim_time = seconds(stamp_ns(msg.clock.sec, msg.clock.nanosec))
-
-        def on_result(msg):
-            try:
-                self.results.append(ram_result.summary(msg))
-            except ValueError as error:     # not the autopilot's: say so, carry on
-                print(f'ramming-sim demo: warning: /{ram_result.TOPIC}: {error}',
-                      file=sys.stderr, flush=True)
-
-        self.node.create_subscription(DiagnosticStatus, f'/{ram_result.TOPIC}', on_result,
-                                      ram_result.QOS.profile())
-        self.node.create_subscription(String, '/autopilot/phase',
-                                      lambda msg: setattr(self, 'phase', msg.data),
-                                      Qos(transient_local=True, depth=1).profile())
-        self.node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS.profile())
-
-    def close(self):
-        import rclpy
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.shutdown(context=self.context)
-
-    def wait(self, what, ready, processes, timeout=READY_TIMEOUT):
-        """Spin until ``ready(node)``; DemoError naming ``what`` after ``timeout`` s."""
-        end = time.monotonic() + timeout
-        while not ready(self.node):
-            processes.check_running(processes.children)
-            if time.monotonic() > end:
-                raise DemoError(f'{what} not within {timeout:g} s')
-            self.executor.spin_once(timeout_sec=0.1)
-
-    def sim_ready(self, node):
-        return self.client.service_is_ready()
-
-    def set_real_time_factor(self, value):
-        from rcl_interfaces.srv import SetParameters
-        from rclpy.parameter import Parameter
-        request = SetParameters.Request(parameters=[
-            Parameter('sim.real_time_factor', value=float(value)).to_parameter_msg()])
-        future = self.client.call_async(request)
-        self.executor.spin_until_future_complete(future, timeout_sec=10.0)
-        if not future.done() or not future.result().results[0].successful:
-            raise DemoError('the sim refused its real-time factor')
+def _set_real_time_factor(graph, value):
+    if not graph.set_real_time_factor(value):
+        raise DemoError('the sim refused its real-time factor')
 
 
 def _recorder_listens(node):
@@ -248,18 +188,18 @@ def start_all(processes, graph, args):
     processes.start('sim', ['-p', f'ice.thickness:={float(args.thickness)}',
                             '-p', 'sim.initial_speed:=0.0',
                             '-p', f'sim.real_time_factor:={HOLD_FACTOR}', *limits[0]])
-    graph.wait('the sim', graph.sim_ready, processes)
-    graph.wait('the recorder subscribed to the sim', _recorder_listens, processes)
+    _wait(graph, processes, 'the sim', graph.sim_ready)
+    _wait(graph, processes, 'the recorder subscribed to the sim', _recorder_listens)
     processes.start('autopilot', ['-p', f'rams:={args.rams}', '-p',
                                   f'backing_distance:={float(args.backing_distance)}', *limits[1]])
-    graph.wait('the autopilot subscribed to the sim', _autopilot_listens, processes)
+    _wait(graph, processes, 'the autopilot subscribed to the sim', _autopilot_listens)
     time.sleep(SETTLE_TIME)
-    graph.set_real_time_factor(args.real_time_factor)
+    _set_real_time_factor(graph, args.real_time_factor)
 
 
 def finish(processes, graph):
     """Hold the sim, let the recorder drain its queues, finalise the bag, stop the sim."""
-    graph.set_real_time_factor(HOLD_FACTOR)
+    _set_real_time_factor(graph, HOLD_FACTOR)
     time.sleep(DRAIN_TIME)
     if processes.stop('recorder') != 0:
         raise DemoError(f'recorder failed to finalise the bag; see {processes.run_dir}/'
@@ -343,6 +283,10 @@ def write_report(run_dir, bag):
     return text
 
 
+def _warn(text):
+    print(f'ramming-sim demo: warning: {text}', file=sys.stderr, flush=True)
+
+
 def _interrupt(number, frame):
     raise KeyboardInterrupt
 
@@ -368,7 +312,8 @@ def run(args):
     graph = None
     try:
         processes.start('recorder', ['-p', f'output:={bag}'])
-        graph = Graph()
+        from ..nodes.demo_graph import Graph
+        graph = Graph(_warn)
         start_all(processes, graph, args)
         follow_autopilot(processes, graph, args.rams, args.timeout)
         finish(processes, graph)
