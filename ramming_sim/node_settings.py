@@ -63,6 +63,7 @@ NODE_SETTINGS = {
 
 
 AUTOPILOT_NAME, TELEGRAPH_NAME = 'autopilot', 'telegraph'
+RECORDER_NAME, REPLAY_NAME = 'recorder', 'replay'
 
 
 def _closed(default, description, unit, low, high):

@@ -18,7 +18,7 @@ from std_msgs.msg import String
 
 from ..conventions import seconds, stamp_ns
 from ..ros import ram_result
-from ..ros.topics import CLOCK_QOS, Qos
+from ..ros.topics import CLOCK_QOS, CLOCK_TOPIC, Qos
 
 #: s wall the sim has to answer a parameter change
 SET_TIMEOUT = 10.0
@@ -56,7 +56,7 @@ class Graph:
         self.node.create_subscription(String, '/autopilot/phase',
                                       lambda msg: setattr(self, 'phase', msg.data),
                                       Qos(transient_local=True, depth=1).profile())
-        self.node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS.profile())
+        self.node.create_subscription(Clock, CLOCK_TOPIC, on_clock, CLOCK_QOS.profile())
 
     def close(self):
         self.executor.shutdown()

@@ -27,7 +27,7 @@ from ..params import ParameterError
 from ..ros import messages
 from ..ros.node_params import CheckedParameters, coerce, declare, is_double, validate
 from ..ros.pacing import TICK_BUDGET, Pacer
-from ..ros.topics import DEFAULT_QOS, PublishSchedule, topic_table
+from ..ros.topics import CLOCK_TOPIC, DEFAULT_QOS, PublishSchedule, topic_table
 from ..scenario_file import NODE_NAME
 
 #: wall period of the stepping timer (s)
@@ -160,7 +160,7 @@ class SimNode(CheckedParameters, Node):
     def _publish(self, topics):
         ns = self.now_ns
         for topic in topics:
-            if topic.name == '/clock' and not self.values['publish_clock']:
+            if topic.name == CLOCK_TOPIC and not self.values['publish_clock']:
                 continue
             if topic.name == 'diagnostics':
                 msg = self._diagnostics(ns)

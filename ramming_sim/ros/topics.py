@@ -32,6 +32,7 @@ from visualization_msgs.msg import MarkerArray
 ICE_THICKNESS_RATE = 1.0
 FLOES_RATE = 10.0
 DIAGNOSTICS_RATE = 1.0
+CLOCK_TOPIC = '/clock'     # absolute in every namespace
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ class Topic:
 def topic_table(publish_rate=100.0):
     """All topics of the ``sim`` node; ``publish_rate`` (Hz) is that of the ship state."""
     return (
-        Topic('/clock', Clock, publish_rate, CLOCK_QOS),
+        Topic(CLOCK_TOPIC, Clock, publish_rate, CLOCK_QOS),
         Topic('odom', Odometry, publish_rate, STATE_QOS),
         Topic('pitch', Float64, publish_rate, STATE_QOS),
         Topic('ice_force', WrenchStamped, publish_rate, STATE_QOS),

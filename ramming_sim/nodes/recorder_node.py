@@ -1,0 +1,106 @@
+"""The ``recorder`` node itself, imported with rclpy only when it runs (see :mod:`.recorder`)."""
+
+import time
+
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+from ..logs.bag_writer import CHUNK_SIZE, BagExistsError, BagWriteError, BagWriter
+from ..node_settings import RECORDER_NAME as NODE_NAME
+from ..node_settings import Setting
+from ..params import Limit
+from ..ros.node_params import CheckedParameters, declare_settings
+from .command_line import refuse
+from .recording import Recording, known_topics
+
+SPIN_TIMEOUT = 0.05         # s wall
+GRAPH_PERIOD = 0.5          # s wall, how often topics of unknown type are looked up
+#: after the stop signal, messages are taken until every topic has either delivered one
+#: published after the signal (its writer is past it: DDS delivers a reliable writer's
+#: messages in order, so all before it are in) or been quiet for DRAIN_QUIET s wall; at
+#: most DRAIN_LIMIT s wall (a sim publishing faster than the bag is written never lets up)
+DRAIN_QUIET = 0.5
+DRAIN_LIMIT = 10.0
+
+
+def settings(namespace='/'):
+    """The recorder's parameters as settings (read at start-up; ramming_sim.ros.node_params)."""
+    return {
+        'output': Setting('', None, 'bag directory'),
+        'overwrite': Setting(False, None, 'replace an existing bag'),
+        'topics': Setting(sorted(known_topics(namespace)), None, 'topics to record'),
+        'queue_depth': Setting(10000, Limit(1, 1_000_000, 'messages', 'subscription depth',
+                                            low_open=False)),
+        'chunk_size': Setting(CHUNK_SIZE, Limit(1024, 1_000_000_000, 'bytes',
+                                                'MCAP chunk size', low_open=False)),
+        'compression': Setting('zstd', None, 'chunk compression',
+                               choices=('zstd', 'lz4', 'none')),
+    }
+
+
+class RecorderNode(CheckedParameters, Node):
+    """The recorder's node: its settings, read at start-up (``values``), and nothing else."""
+
+    def __init__(self):
+        super().__init__(NODE_NAME, automatically_declare_parameters_from_overrides=True)
+        self.values = declare_settings(self, settings(self.get_namespace()), read_only=True)
+
+
+def record(node, stop):
+    """Create the bag and record until SIGINT or SIGTERM; the exit code."""
+    value = node.values
+    if not value['output']:
+        return refuse(NODE_NAME, 'no output bag: pass --ros-args -p output:=DIR')
+    try:
+        writer = BagWriter(value['output'], overwrite=value['overwrite'],
+                           chunk_size=value['chunk_size'], compression=value['compression'])
+    except BagExistsError as error:
+        return refuse(NODE_NAME, f'{error} (-p overwrite:=true replaces a bag)')
+    except BagWriteError as error:
+        return refuse(NODE_NAME, f'output = {error}')
+    topics = [node.resolve_topic_name(t, only_expand=True) for t in value['topics']]
+    recorder = Recording(node, writer, topics, value['queue_depth'])
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    node.get_logger().info(f'recording {len(value["topics"])} topics to {writer.path}')
+    next_graph = 0.0
+    try:
+        while not stop.requested:
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
+            if time.monotonic() >= next_graph:
+                recorder.poll_graph()
+                recorder.poll_scenario()
+                recorder.release_held()
+                next_graph = time.monotonic() + GRAPH_PERIOD
+        drain(executor, recorder, time.time_ns())
+    except BagWriteError as error:
+        return refuse(NODE_NAME, error)
+    finally:
+        if writer.failed is None:
+            recorder.release_held(final=True)
+        writer.close()
+    node.get_logger().info(f'{stop.signal_name}: wrote {recorder.count} messages to '
+                           f'{writer.path}')
+    return 0
+
+
+def drain(executor, recorder, stopped_ns):
+    """Take what was published before the stop (``stopped_ns``, wall), then return.
+
+    On a loaded machine the recorder runs seconds behind the sim, and
+    messages are still on their way when the signal comes; a fixed 0.3 s
+    for the backlog lost its end (up to 2.6 simulated s at factor 4, and
+    thousands of messages of a burst). What was published after the stop is
+    taken but not written, so every topic of the bag ends at the same instant:
+    a burst of odom taken past the stop once left the pitch 3 messages short
+    of it in a CI run.
+    """
+    recorder.cut_ns = stopped_ns
+    start = time.monotonic()
+    while time.monotonic() < start + DRAIN_LIMIT:
+        executor.spin_once(timeout_sec=SPIN_TIMEOUT / 5)
+        now = time.monotonic()
+        if all(recorder.last_source.get(topic, 0) > stopped_ns
+               or now - max(recorder.last_taken.get(topic, start), start) > DRAIN_QUIET
+               for topic in recorder.subscriptions):
+            return
