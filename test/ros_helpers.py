@@ -110,6 +110,29 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.05)
         return predicate()
 
+    def newest_time(self, topic):
+        """Simulated time (s) of the newest message on ``topic`` (its header stamp or clock)."""
+        if not self.received[topic]:
+            return None
+        msg = self.received[topic][-1][1]
+        return seconds(msg.clock if hasattr(msg, 'clock') else msg.header.stamp)
+
+    def spin_simulated(self, topic, duration, timeout=60.0):
+        """Spin until ``topic`` has gone ``duration`` s of simulated time past its newest message.
+
+        Counted from the newest message at the call, or from the first one
+        received if there is none yet; False on timeout (``timeout`` s wall).
+        A wait in simulated time holds on a loaded machine, where the sim runs
+        slower than its real-time factor.
+        """
+        start = self.newest_time(topic)
+        if start is None:
+            if not self.spin_until(lambda: self.received[topic], timeout):
+                return False
+            start = self.newest_time(topic)
+        return self.spin_until(lambda: self.newest_time(topic) >= start + duration - 1e-9,
+                               timeout)
+
     def subscribed(self, topic, node, namespace=None):
         """Whether node ``node`` (in ``namespace``, if given) has a subscription on ``topic``."""
         return any(i.node_name == node and namespace in (None, i.node_namespace)

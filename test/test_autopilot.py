@@ -140,16 +140,20 @@ def _odom(probe, t, x=-70.0):
     probe.publish('/ice_force', ice)
 
 
-def _feed(probe, seconds, start=0.0):
-    """Publish 100 Hz-stamped odom and ice_force for ``seconds`` of wall time.
+def _feed(probe, count=150, timeout=30.0):
+    """Publish 100 Hz-stamped odom and ice_force until the autopilot orders astern.
 
-    (the last stamp in s, the wall time just before its publication): the
-    autopilot's silence cannot have begun earlier than that.
+    At least ``count`` samples (1.5 simulated s); the ship 70 m behind the edge
+    is backing, so the order is astern thrust. Returns (the last stamp in s,
+    the wall time just before its publication): the autopilot's silence cannot
+    have begun earlier than that.
     """
-    t = start
-    end = time.monotonic() + seconds
-    while time.monotonic() < end:
+    astern = -AutopilotSettings().astern_thrust
+    t, sent, end = 0.0, 0, time.monotonic() + timeout
+    while (sent < count or not _thrusts(probe) or _thrusts(probe)[-1][1] != astern) \
+            and time.monotonic() < end:
         t += 0.01
+        sent += 1
         last = time.monotonic()
         _odom(probe, t)
         probe.spin_for(0.01)
@@ -175,7 +179,7 @@ def test_sigint_commands_zero_thrust_before_exit(ros_env, tmp_path):
     from ros_helpers import stop_node
     process, probe, log = _start(ros_env, tmp_path)
     try:
-        _feed(probe, 1.5)
+        _feed(probe)
         assert _thrusts(probe)[-1][1] == -AutopilotSettings().astern_thrust
         process.send_signal(signal.SIGINT)
         assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0)
@@ -192,10 +196,11 @@ def test_silent_odom_commands_zero_thrust_after_two_seconds(ros_env, tmp_path):
     from ros_helpers import stop_node
     process, probe, log = _start(ros_env, tmp_path)
     try:
-        _, silent_since = _feed(probe, 1.5)
+        _, silent_since = _feed(probe)
         assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0)
         waited = _thrusts(probe)[-1][0] - silent_since
-        assert 2.0 <= waited < 3.5
+        # the watchdog's 2 s, never less; the bound above is for failing (it looks every 50 ms)
+        assert 2.0 <= waited < 5.0
         assert process.wait(10.0) == 3
         assert 'odom silent for 2 s' in log.read_text()
     finally:

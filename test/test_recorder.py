@@ -1,12 +1,11 @@
 """The recorder node as a real process: bad input, clean finalisation, and the sim at speed.
 
 The sim starts held (real-time factor 1e-9) as in the demo; once the
-recorder's subscription has matched, the real-time factor is set to the
-demo's, and not one odom message may be lost: consecutive stamps exactly
-one publish period apart. SIGTERM (and SIGINT) leave a finished bag.
+recorder's subscriptions are in the graph, the real-time factor is set to
+the demo's, and not one odom message may be lost: consecutive stamps exactly
+one publish period apart, every periodic topic as many from the first
+instant all of them have. SIGTERM (and SIGINT) leave a finished bag.
 """
-
-import time
 
 import numpy as np
 from package_facts import CHECKOUT
@@ -61,7 +60,6 @@ def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_en
                                 60.0), rec_log.read_text()
         assert probe.spin_until(
             lambda: probe.node.get_publishers_info_by_topic('/odom'), 60.0), sim_log.read_text()
-        time.sleep(1.0)     # graph to matched endpoints: nothing to observe (the demo's settle)
         assert probe.set_parameter(SIM_NODE, 'sim.real_time_factor',
                                    REAL_TIME_FACTOR).successful
         assert probe.spin_until(lambda: clock and seconds(clock[-1][1].clock)
@@ -80,6 +78,10 @@ def test_sim_at_the_demos_rate_loses_no_odom_and_sigterm_finalises(probe, ros_en
     gaps = np.flatnonzero(np.diff(stamps) != PERIOD_NS)
     assert len(gaps) == 0, f'odom gaps after stamps {stamps[gaps][:5]}'
     assert scenario_from_record(read.metadata[SCENARIO_RECORD]).ice.thickness == 3.5
-    topics = read.topics()
-    for name in PERIODIC:
-        assert topics[name].count == pytest.approx(len(stamps), abs=2), name
+    # a subscription matched after the sim sped up misses the first messages of its topic:
+    # the topics are compared from the first instant all of them have
+    times = {name: np.array([m.log_time for m in read.messages([name])]) for name in PERIODIC}
+    common = max(t[0] for t in times.values())
+    assert common - stamps[0] < 5e9, 'a topic began more than 5 simulated s after odom'
+    for name, t in times.items():
+        assert np.sum(t >= common) == pytest.approx(np.sum(stamps >= common), abs=2), name

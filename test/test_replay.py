@@ -72,11 +72,17 @@ def missing(listener):
     return f'lost {len(lost)}: {lost[:3]} ... {lost[-3:]}'
 
 
-def replay(listener, args, env, log_path, timeout=30.0):
-    """Run replay to its end while the listener spins; (exit code, output)."""
+def replay(listener, args, env, log_path, expected, timeout=30.0):
+    """Run replay to its end while the listener spins; (exit code, output).
+
+    ``expected`` {topic: count}: after the replay's exit (it waits for its
+    reliable readers' acknowledgements) the listener spins until it has taken
+    that many messages of each topic, or 10 s went by.
+    """
     process = start_node('replay', args, env, log_path)
     listener.spin_until(lambda: process.poll() is not None, timeout)
-    listener.spin_for(0.3)
+    listener.spin_until(lambda: all(len(listener.raw[t]) >= n for t, n in expected.items()),
+                        10.0)
     return stop_node(process, log_path)
 
 
@@ -84,7 +90,8 @@ def test_replay_equals_the_recording_in_order_content_and_time(bag, listener, ro
                                                                tmp_path):
     recorded = [m for m in Bag(str(bag)).messages(['/odom'])]
     code, output = replay(listener, [str(bag), '--delay', str(DELAY)], ros_env,
-                          tmp_path / 'replay.log')
+                          tmp_path / 'replay.log',
+                          {'/odom': len(recorded), '/pitch': COUNT, '/clock': len(recorded)})
     assert code == 0, output
     received = listener.raw['/odom']
     assert len(received) == len(recorded), (missing(listener), output)
@@ -103,7 +110,7 @@ def test_rate_and_topic_filter(bag, listener, ros_env, tmp_path):
     count = COUNT
     code, output = replay(listener, [str(bag), '--rate', '2.0', '--topics', '/odom',
                                      '--delay', str(DELAY)], ros_env,
-                          tmp_path / 'replay.log')
+                          tmp_path / 'replay.log', {'/odom': count})
     assert code == 0, output
     wall = [t for t, _ in listener.raw['/odom']]
     assert len(wall) == count and not listener.raw['/pitch'], (missing(listener), output)
@@ -116,7 +123,7 @@ def test_truncated_bag_replays_its_readable_part(bag, listener, ros_env, tmp_pat
     cut.write_bytes(data[:len(data) // 2])
     readable = sum(1 for _ in Bag(str(cut)).messages(['/odom']))
     code, output = replay(listener, [str(cut), '--delay', str(DELAY)], ros_env,
-                          tmp_path / 'replay.log')
+                          tmp_path / 'replay.log', {'/odom': readable})
     assert code == 0 and 'readable part' in output and 'Traceback' not in output
     assert len(listener.raw['/odom']) == readable > 0
 

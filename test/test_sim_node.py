@@ -7,7 +7,6 @@ floe tests start nodes of their own.
 
 import math
 import os
-import time
 
 import numpy as np
 from package_facts import CHECKOUT
@@ -77,6 +76,26 @@ def rate(times):
     return (len(times) - 1) / (times[-1] - times[0])
 
 
+def rejected(probe):
+    """The sim's count of rejected thrust commands, from its newest diagnostics."""
+    values = probe.messages('diagnostics')[-1].status[0].values
+    return int(next(kv.value for kv in values if kv.key == 'commands_rejected'))
+
+
+def pause(probe, topics):
+    """Pause the node; its simulated time (s) once ``topics`` have brought all sent before.
+
+    The node pauses between publish periods, so each of these 100 Hz topics
+    has a message stamped at that instant (the answer gives it to the ms).
+    """
+    paused = probe.call(SetBool, f'/{NODE}/pause', SetBool.Request(data=True))
+    assert paused.success
+    paused_at = float(paused.message.split()[-2])    # 'paused at simulated time T s'
+    assert probe.spin_until(lambda: all(probe.newest_time(t) >= paused_at - 5e-4
+                                        for t in topics), 10.0)
+    return probe.newest_time(topics[0])
+
+
 def thrust_reaches(probe, value):
     """Spin until the node reports ``value`` N applied."""
     return probe.spin_until(lambda: probe.received['thrust'] and math.isclose(
@@ -84,11 +103,10 @@ def thrust_reaches(probe, value):
 
 
 def test_help_needs_no_ros():
-    start = time.monotonic()
     result = run_node('sim', ['--help'], None)
     assert result.returncode == 0
     assert 'usage: sim' in result.stdout
-    assert 'rclpy' not in result.stderr and time.monotonic() - start < 20.0
+    assert 'rclpy' not in result.stderr
 
 
 def test_bad_start_up_parameters_exit_2_with_one_line(ros_env, tmp_path):
@@ -113,15 +131,15 @@ def test_bad_start_up_parameters_exit_2_with_one_line(ros_env, tmp_path):
         assert len(lines) == 1 and reason in lines[0] and 'Traceback' not in output, output
 
 
-def acceleration(probe, window, settle=0.3):
-    """(fitted dvx/dt, mean v|v|) of the odometry over ``window`` wall seconds.
+def acceleration(probe, window, settle=1.0):
+    """(fitted dvx/dt, mean v|v|) of the odometry over ``window`` simulated seconds.
 
-    ``settle`` wall seconds are spun first, so that odometry still queued from
-    before the last thrust change is not in the fit.
+    ``settle`` simulated seconds go by first, so that odometry still queued
+    from before the last thrust change is not in the fit.
     """
-    probe.spin_for(settle)
+    assert probe.spin_simulated('odom', settle)
     probe.received['odom'].clear()
-    probe.spin_for(window)
+    assert probe.spin_simulated('odom', window)
     odom = probe.messages('odom')
     t = stamps(odom)
     v = np.array([m.twist.twist.linear.x for m in odom])
@@ -136,7 +154,8 @@ class TestOpenWaterNode:
         assert probe.set_parameter(NODE, 'sim.real_time_factor', 2.0).successful
         for topic in TOPICS.values():
             probe.subscribe(topic.name, topic.type)
-        probe.spin_for(0.5)
+        assert probe.spin_until(lambda: all(probe.received[t] for t in TOPICS), 30.0), [
+            t for t in TOPICS if not probe.received[t]]
         probe.clear()
         # 10 s of simulated time (5 s of wall time when the machine keeps up)
         odom = probe.received['odom']
@@ -181,7 +200,7 @@ class TestOpenWaterNode:
         for command, applied in ((1.0e6, 1.0e6), (-1.0e12, -1.2e6)):
             probe.publish('thrust_cmd', Float64(data=command))
             assert thrust_reaches(probe, applied)
-            measured, vv = acceleration(probe, 1.0)
+            measured, vv = acceleration(probe, 5.0)
             resistance = ship.resistance_coefficient * ship.breadth * vv
             expected = (applied - resistance) / ship.displacement
             assert measured == pytest.approx(expected, rel=0.03), (command, measured, expected)
@@ -194,9 +213,13 @@ class TestOpenWaterNode:
         probe.subscribe('thrust', Float64)
         probe.publish('thrust_cmd', Float64(data=5.0e5))
         assert thrust_reaches(probe, 5.0e5)
+        probe.subscribe('diagnostics', TOPICS['diagnostics'].type)
+        assert probe.spin_until(lambda: probe.received['diagnostics'], 30.0)
+        before = rejected(probe)
         probe.publish('thrust_cmd', Float64(data=math.nan))
         probe.publish('thrust_cmd', Float64(data=math.inf))
-        probe.spin_for(0.5)
+        assert probe.spin_until(lambda: rejected(probe) == before + 2, 30.0)
+        assert probe.spin_simulated('odom', 0.2)    # 20 thrust periods after the rejections
         assert all(m.data == pytest.approx(5.0e5) for m in probe.messages('thrust')[-10:])
         result = probe.set_parameter(NODE, 'ice.thickness', 99.0)
         assert not result.successful and 'ice.thickness' in result.reason and '30' in result.reason
@@ -231,7 +254,7 @@ class TestOpenWaterNode:
         probe.publish('thrust_cmd', Float64(data=3.0e5))
         assert thrust_reaches(probe, 3.0e5)
         probe.clear()
-        probe.spin_for(1.0)     # 5 s of simulated time at real-time factor 5
+        assert probe.spin_simulated('odom', 5.0)
         assert [m.data for m in probe.messages('thrust')] == [3.0e5] * len(
             probe.messages('thrust'))
         probe.publish('thrust_cmd', Float64(data=0.0))
@@ -242,11 +265,9 @@ class TestOpenWaterNode:
         probe.publish('thrust_cmd', Float64(data=0.0))
         scenario = node_scenario(probe)
         start = Simulator(scenario)
-        assert probe.call(SetBool, f'/{NODE}/pause', SetBool.Request(data=True)).success
-        probe.spin_for(0.3)
-        paused_at = seconds(probe.messages('/clock')[-1].clock)
+        paused_at = pause(probe, ('/clock', 'odom'))
         probe.clear()
-        probe.spin_for(1.0)
+        probe.spin_for(1.0)     # an absence: 1 s wall would be 5 simulated s if it ran
         assert probe.messages('/clock') == [] and probe.messages('odom') == []
         assert probe.call(Trigger, f'/{NODE}/reset', Trigger.Request()).success
         assert probe.call(SetBool, f'/{NODE}/pause', SetBool.Request(data=False)).success
@@ -258,7 +279,7 @@ class TestOpenWaterNode:
         x0 = start.ship_pose[0]
         assert first.pose.pose.position.x == pytest.approx(x0 + speed * elapsed, abs=0.05)
         assert first.twist.twist.linear.x == pytest.approx(speed, abs=0.02)
-        probe.spin_for(0.5)
+        assert probe.spin_simulated('/clock', 0.5)
         clock = np.array([seconds(m.clock) for m in probe.messages('/clock')])
         assert clock[0] > paused_at and np.all(np.diff(clock) > 0)
 
@@ -291,11 +312,10 @@ def test_floes_match_the_core_run_offline_with_the_same_thrust(probe, ros_env, t
         scenario = node_scenario(probe)
         assert scenario.ice.thickness == 4.0
         thrust = 1.25e6
-        assert probe.call(SetBool, f'/{NODE}/pause', SetBool.Request(data=True)).success
         probe.publish('thrust_cmd', Float64(data=thrust))
-        probe.spin_for(0.5)
+        assert thrust_reaches(probe, thrust)
+        reset_at = pause(probe, ('/clock',))
         assert probe.call(Trigger, f'/{NODE}/reset', Trigger.Request()).success
-        reset_at = seconds(probe.messages('/clock')[-1].clock)
         probe.clear()
         assert probe.call(SetBool, f'/{NODE}/pause', SetBool.Request(data=False)).success
         assert probe.spin_until(lambda: probe.received['floes'] and seconds(

@@ -66,7 +66,13 @@ def test_node_maps_each_order_to_its_thrust_and_stops_at_the_end(ros_env, tmp_pa
     try:
         probe.subscribe('/thrust_cmd', Float64)
         assert probe.spin_until(lambda: probe.node.count_publishers('/thrust_cmd') > 0, 20.0)
-        probe.spin_for(1.0)
+        # matched once a 'stop' typed reaches the probe (the first may go before matching)
+        end = time.monotonic() + 20.0
+        while not probe.received['/thrust_cmd'] and time.monotonic() < end:
+            process.stdin.write('stop\n')
+            process.stdin.flush()
+            probe.spin_until(lambda: probe.received['/thrust_cmd'], 0.5)
+        assert probe.messages('/thrust_cmd')[-1].data == 0.0
         for order in ORDERS:
             probe.clear()
             process.stdin.write(order.replace('_', ' ') + '\n')
