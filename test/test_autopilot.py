@@ -140,24 +140,31 @@ def _odom(probe, t, x=-70.0):
     probe.publish('/ice_force', ice)
 
 
-def _feed(probe, count=150, timeout=30.0):
-    """Publish 100 Hz-stamped odom and ice_force until the autopilot orders astern.
+def _feed(probe, count, start=0.0, until=None, timeout=30.0):
+    """Publish ``count`` 100 Hz-stamped odom and ice_force samples after stamp ``start`` s.
 
-    At least ``count`` samples (1.5 simulated s); the ship 70 m behind the edge
-    is backing, so the order is astern thrust. Returns (the last stamp in s,
-    the wall time just before its publication): the autopilot's silence cannot
-    have begun earlier than that.
+    With ``until`` (a predicate), go on past ``count`` until it holds (at most
+    ``timeout`` s wall). Returns (the last stamp in s, the wall time just
+    before its publication): the autopilot's silence cannot have begun
+    earlier than that.
     """
-    astern = -AutopilotSettings().astern_thrust
-    t, sent, end = 0.0, 0, time.monotonic() + timeout
-    while (sent < count or not _thrusts(probe) or _thrusts(probe)[-1][1] != astern) \
-            and time.monotonic() < end:
+    t, sent, end = start, 0, time.monotonic() + timeout
+    while (sent < count or (until is not None and not until())) and time.monotonic() < end:
         t += 0.01
         sent += 1
         last = time.monotonic()
         _odom(probe, t)
         probe.spin_for(0.01)
     return t, last
+
+
+def _feed_until_astern(probe):
+    """1.5 simulated s of samples, then on until the autopilot orders astern.
+
+    The ship 70 m behind the edge is backing: its order is astern thrust.
+    """
+    astern = -AutopilotSettings().astern_thrust
+    return _feed(probe, 150, until=lambda: _thrusts(probe) and _thrusts(probe)[-1][1] == astern)
 
 
 def _start(ros_env, tmp_path):
@@ -179,7 +186,7 @@ def test_sigint_commands_zero_thrust_before_exit(ros_env, tmp_path):
     from ros_helpers import stop_node
     process, probe, log = _start(ros_env, tmp_path)
     try:
-        _feed(probe)
+        _feed_until_astern(probe)
         assert _thrusts(probe)[-1][1] == -AutopilotSettings().astern_thrust
         process.send_signal(signal.SIGINT)
         assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0)
@@ -196,7 +203,7 @@ def test_silent_odom_commands_zero_thrust_after_two_seconds(ros_env, tmp_path):
     from ros_helpers import stop_node
     process, probe, log = _start(ros_env, tmp_path)
     try:
-        _, silent_since = _feed(probe)
+        _, silent_since = _feed_until_astern(probe)
         assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0)
         waited = _thrusts(probe)[-1][0] - silent_since
         # the watchdog's 2 s, never less; the bound above is for failing (it looks every 50 ms)

@@ -80,17 +80,17 @@ def test_autopilot_holds_back_commands_while_odom_is_silent_then_resumes(
     process = _autopilot(ros_env, log, 'odom_timeout:=4.0')
     try:
         _await_subscriber(probe, process, log)
-        t, _ = _feed(probe, 1.0)
+        t, _ = _feed(probe, 100)
         silent_since = time.monotonic()
         probe.spin_for(2.5)                 # odom silent: past command_timeout, not odom_timeout
         held = _commands_after(probe, silent_since + COMMAND_TIMEOUT + SLACK)
         assert held == [], f'thrust_cmd sent {held[0][0] - silent_since:.2f} s into the silence'
         resumed = time.monotonic()
-        _feed(probe, 1.0, start=t)
+        _feed(probe, 100, start=t)
         assert _commands_after(probe, resumed)[-1][1] == -ASTERN
         assert process.poll() is None
         # a new sim: its time restarts; the autopilot stops it and exits
-        _feed(probe, 0.5, start=0.0)
+        _feed(probe, 50, start=0.0)
         assert process.wait(10.0) == EXIT_LINK_LOST
         assert _thrusts(probe)[-1][1] == 0.0
     finally:
@@ -110,7 +110,7 @@ def test_lost_odom_ends_with_one_zero_order_not_repeated_into_the_void(probe, ro
     process = _autopilot(ros_env, log)      # odom_timeout 2 s, the default
     try:
         _await_subscriber(probe, process, log)
-        _feed(probe, 1.0)
+        _feed(probe, 100)
         silent_since = time.monotonic()
         assert probe.spin_until(lambda: process.poll() is not None, 10.0)
         probe.spin_for(0.2)
