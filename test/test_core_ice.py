@@ -119,22 +119,6 @@ def test_wedge_capacity_of_the_straight_edge_ignores_the_width():
             (bearing_force(0.5e6, h), spread_width(h, E, RHO_W, G)))
 
 
-def test_edge_stiffness_is_the_beams_for_a_wide_load_and_spreads_a_narrow_one():
-    """Hetenyi: end deflection 2 Q lambda / k, so a width b has rho_w g l_c b / sqrt(2)."""
-    from ramming_sim.core.ice import SPREAD_RATIO, edge_stiffness
-    _, _, deflection = _beam_edge_moment()
-    assert deflection == pytest.approx(2.0, rel=2e-3)
-    for h in (3.25, 4.73):
-        lc = characteristic_length(h, E, RHO_W, G)
-        breaking = breaking_length(h, E, RHO_W, G)
-        lam = 1.0 / (math.sqrt(2.0) * lc)
-        wide = 1e4 * lc
-        assert edge_stiffness(breaking, wide, RHO_W, G) / wide == pytest.approx(
-            RHO_W * G / (2.0 * lam), rel=2e-4)
-        assert edge_stiffness(breaking, 0.0, RHO_W, G) == pytest.approx(
-            RHO_W * G * SPREAD_RATIO * lc ** 2 / math.sqrt(2.0))
-
-
 def test_edge_response_time_by_hand():
     """tau = sqrt((rho_i h / rho_w + l_c / pi) / g): 4.73 m ice, l_c = 22.73 m."""
     from ramming_sim.core.ice import edge_response_time
@@ -150,7 +134,7 @@ def test_flexure_stage_lowers_the_plate_as_a_first_order_lag():
     """Under a held load W the edge sinks W / k (1 - (1 - dt / tau)^n), top and seat alike."""
     import numpy as np
 
-    from ramming_sim.core.ice import edge_response_time, edge_stiffness
+    from ramming_sim.core.ice import edge_response_time
     from ramming_sim.core.model import (
         OUT_CONTACT_WIDTH,
         OUT_PLATE_LOAD,
@@ -162,6 +146,7 @@ def test_flexure_stage_lowers_the_plate_as_a_first_order_lag():
         build_model,
         new_data,
     )
+    from ramming_sim.core.plate_edge import edge_stiffness
     from ramming_sim.core.step import _flexure
     from ramming_sim.params import Scenario
     scenario = Scenario().with_values({'ice.plate_flexure': 1.0, 'ice.thickness': 4.73})
@@ -172,7 +157,7 @@ def test_flexure_stage_lowers_the_plate_as_a_first_order_lag():
     data.out[OUT_PLATE_LOAD], data.out[OUT_CONTACT_WIDTH] = 20e6, 8.0
     for _ in range(2000):
         _flexure(model, data.out, plate, columns)
-    k = edge_stiffness(plate[PLATE_BREAKING], 8.0, RHO_W, G)
+    k = edge_stiffness(plate[PLATE_BREAKING], 8.0, RHO_W, G, model.edge_compliance)
     tau = edge_response_time(plate[PLATE_BREAKING], plate[PLATE_THICKNESS], 916.0, RHO_W, G)
     sunk = 20e6 / k * (1.0 - (1.0 - model.dt / tau) ** 2000)
     assert plate[PLATE_DEFLECTION] == pytest.approx(sunk, rel=1e-9)

@@ -95,21 +95,6 @@ CHARACTERISTIC_PER_BREAKING = 4.0 / (math.pi * math.sqrt(2.0))
 
 
 @njit(cache=True, inline='always')
-def edge_stiffness(breaking, width, water_density, gravity):
-    """Vertical stiffness (N/m) of the plate edge under a load spread over ``width`` (m).
-
-    The Hetenyi strip behind Eq. 5 deflects w0 = sqrt(2) Q / (rho_w g l_c)
-    under an end load Q per metre, so a width b of it has the stiffness
-    rho_w g l_c b / sqrt(2). A concentrated load spreads into the plate as
-    the capacity does (:func:`spread_width`), so b is taken as b + b0 with
-    b0 = 1.417 l_c: rho_w g l_c^2 for a point load (derived, docs/model.md,
-    "Plate flexure"). ``breaking`` is the breaking length, which gives l_c.
-    """
-    lc = breaking * CHARACTERISTIC_PER_BREAKING
-    return water_density * gravity * lc * (width + SPREAD_RATIO * lc) / math.sqrt(2.0)
-
-
-@njit(cache=True, inline='always')
 def edge_response_time(breaking, thickness, ice_density, water_density, gravity):
     """Time (s) in which the plate edge takes up its deflection: sqrt(m / k) per unit area.
 

@@ -19,7 +19,7 @@ import numpy as np
 from .births import break_plate, retire_far_floes
 from .contact import crush_plate, detect_floe_contacts
 from .hydro import floe_forces, ship_forces
-from .ice import bearing_capacity, edge_response_time, edge_stiffness
+from .ice import bearing_capacity, edge_response_time
 from .impulse import apply_impulses, correct_positions
 from .model import (
     MAX_EVENTS,
@@ -36,6 +36,7 @@ from .model import (
     PLATE_TOP,
     SHIP,
 )
+from .plate_edge import edge_stiffness
 
 #: :func:`run_steps` stop reasons
 DONE, EVENTS_FULL, UNSTABLE, BROKE = 0, 1, 2, 3
@@ -126,7 +127,7 @@ def _flexure(m, out, plate, columns):
     """Stage 5, when the plate holds: its edge deflects under the load (extended model).
 
     The deflection follows load / stiffness
-    (:func:`~ramming_sim.core.ice.edge_stiffness`) as a first-order lag
+    (:func:`~ramming_sim.core.plate_edge.edge_stiffness`) as a first-order lag
     with the edge's response time
     (:func:`~ramming_sim.core.ice.edge_response_time`): the plate and the
     water under it have mass, so the edge cannot sink as fast as the load
@@ -136,7 +137,7 @@ def _flexure(m, out, plate, columns):
     if m.plate_flexure <= 0.0:
         return
     stiffness = edge_stiffness(plate[PLATE_BREAKING], out[OUT_CONTACT_WIDTH],
-                               m.water_density, m.gravity)
+                               m.water_density, m.gravity, m.edge_compliance)
     lag = edge_response_time(plate[PLATE_BREAKING], plate[PLATE_THICKNESS], m.ice_density,
                              m.water_density, m.gravity)
     target = max(out[OUT_PLATE_LOAD], 0.0) / stiffness
