@@ -58,8 +58,11 @@ def line_load_compliance(a, poisson=POISSON):
 def edge_compliance(width_ratios, poisson=POISSON):
     """c(b / l_c) for each ratio: the edge sinks c P / (k l_c^2) under a load P over width b."""
     a = _WAVENUMBERS
-    spread = np.sinc(np.outer(width_ratios, a) / (2.0 * np.pi))   # the load's transform / P
-    return np.trapezoid(line_load_compliance(a, poisson) * spread, a, axis=1) / np.pi
+    half = 0.5 * np.outer(width_ratios, a)
+    spread = np.divide(np.sin(half), half, out=np.ones_like(half), where=half != 0.0)
+    step = np.diff(a)           # the trapezoidal rule's weights
+    weights = np.concatenate([[0.0], 0.5 * step]) + np.concatenate([0.5 * step, [0.0]])
+    return spread @ (line_load_compliance(a, poisson) * weights) / np.pi  # spread: load / P
 
 
 @lru_cache(maxsize=None)
