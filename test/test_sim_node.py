@@ -134,9 +134,10 @@ def test_bad_start_up_parameters_exit_2_with_one_line(ros_env, tmp_path):
 def acceleration(probe, window, settle=1.0):
     """(fitted dvx/dt, mean v|v|) of the odometry over ``window`` simulated seconds.
 
-    ``settle`` simulated seconds go by first, so that odometry still queued
-    from before the last thrust change is not in the fit.
+    The probe first takes what is queued (a backlog would hold odometry from
+    before the last thrust change), then lets ``settle`` simulated seconds go by.
     """
+    assert probe.drain()
     assert probe.spin_simulated('odom', settle)
     probe.received['odom'].clear()
     assert probe.spin_simulated('odom', window)
