@@ -33,6 +33,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ..conventions import ros_pitch, sec_nanosec, to_body, whole_ship
 from ..core import freeboard, snow_load
+from .topics import CLOCK_TOPIC
 
 ODOM_FRAME = 'odom'
 BASE_FRAME = 'base_link'
@@ -175,7 +176,7 @@ def diagnostics(ns, values, level=DiagnosticStatus.OK, message='running'):
 
 
 BUILDERS = {
-    '/clock': lambda sim, ns: clock(ns),
+    CLOCK_TOPIC: lambda sim, ns: clock(ns),
     'odom': odometry,
     'pitch': pitch,
     'ice_force': ice_force,
