@@ -17,7 +17,7 @@ import numpy as np
 
 from .hull import build_hull
 from .ice import breaking_length, edge_capacity, entrance_length, freeboard, snow_load
-from .plate_edge import compliance_table
+from .plate_edge import table_for
 
 SHIP = 0
 #: index of the plate as the second body of a contact
@@ -60,7 +60,7 @@ class Model(NamedTuple):
     flare_cos: float
     flare_sin: float
     plate_flexure: float        # 1: the plate edge deflects under its load, 0: rigid
-    edge_compliance: np.ndarray  # the edge's c(b / l_c), plate_edge.compliance_table
+    edge_compliance: np.ndarray  # the edge's c(b / l_c), plate_edge.table_for
     stop_at_break: float        # 1: the compiled loop returns after each break (a profile)
     # ice material
     ice_density: float
@@ -140,7 +140,7 @@ def build_model(scenario):
         flare_tan=math.tan(math.radians(ship.flare_angle_deg)),
         flare_cos=math.cos(math.radians(ship.flare_angle_deg)),
         flare_sin=math.sin(math.radians(ship.flare_angle_deg)),
-        plate_flexure=ice.plate_flexure, edge_compliance=compliance_table(),
+        plate_flexure=ice.plate_flexure, edge_compliance=table_for(ice.plate_flexure),
         stop_at_break=0.0,
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
         friction=ice.friction,

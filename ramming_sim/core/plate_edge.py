@@ -65,6 +65,19 @@ def edge_compliance(width_ratios, poisson=POISSON):
     return spread @ (line_load_compliance(a, poisson) * weights) / np.pi  # spread: load / P
 
 
+#: the table of a rigid plate (``ice.plate_flexure`` 0), which never asks for it
+NO_TABLE = np.zeros(0)
+NO_TABLE.flags.writeable = False
+
+
+def table_for(plate_flexure):
+    """The model's compliance table: :func:`compliance_table`, built only for a flexing plate.
+
+    Its 0.07 s would otherwise be paid at the start of every process of the paper model.
+    """
+    return compliance_table() if plate_flexure > 0.0 else NO_TABLE
+
+
 @lru_cache(maxsize=None)
 def compliance_table(poisson=POISSON):
     """c at b / l_c = 0, COMPLIANCE_STEP, ..., WIDEST (a read-only array, once per process)."""
