@@ -28,11 +28,13 @@ def _spaced(low, high, i, n):
 
 
 @njit(cache=True)
-def _fill_circles(circles, length, thickness, spacing):
-    """Contact circles on a floe outline (body frame); returns (count, radius).
+def _fill_circles(circles, sides, length, thickness, spacing):
+    """Contact circles on a floe outline (body frame); returns (count, radius, sides).
 
     Centres lie on the rectangle inset by the radius, so the circles just fill
-    the outline; the spacing grows if MAX_CIRCLES would not suffice.
+    the outline; the spacing grows if MAX_CIRCLES would not suffice. They come
+    in four evenly spaced runs, bottom, right side, top and left side; ``sides``
+    receives the number of circles in each.
     """
     spacing = max(spacing, 2.0 * (length + thickness) / (MAX_CIRCLES - 8))
     radius = min(0.5 * spacing, 0.25 * min(length, thickness))
@@ -52,6 +54,7 @@ def _fill_circles(circles, length, thickness, spacing):
     for i in range(1, nz):  # left side, downwards
         circles[k, 0], circles[k, 1] = -hx, _spaced(-hz, hz, nz - i, nz)
         k += 1
+    sides[0], sides[1], sides[2], sides[3] = nx + 1, nz - 1, nx + 1, nz - 1
     return k, radius
 
 
@@ -86,8 +89,8 @@ def spawn_floe(m, d, x, z, length, thickness, angle):
     d.size[b, 0], d.size[b, 1] = length, thickness
     d.inv_mass[b] = 1.0 / mass
     d.inv_inertia[b] = 12.0 / (mass * (length ** 2 + thickness ** 2))
-    d.n_circles[b], d.circle_radius[b] = _fill_circles(d.circles[b], length, thickness,
-                                                       m.floe_circle_spacing)
+    d.n_circles[b], d.circle_radius[b] = _fill_circles(d.circles[b], d.circle_sides[b], length,
+                                                       thickness, m.floe_circle_spacing)
     d.alive[b] = True
     d.floe_id[b] = d.next_id[0]
     d.next_id[0] += 1

@@ -16,6 +16,7 @@ circles of one pair are merged into one contact point and normal.
 from numba import njit
 import numpy as np
 
+from .circle_runs import add_run_against_line, indices_between
 from .flank import flank_load
 from .geometry import box_distance, boxes_apart, cross, point_velocity
 from .ice import waterline_breadth
@@ -240,19 +241,6 @@ def _hull_segment(world_hull, x):
 
 
 @njit(cache=True, inline='always')
-def hull_distance(cx, cz, world_hull, normals):
-    """Signed distance of a point below the hull's lower boundary, and the outward normal.
-
-    ``normals`` are those of :func:`hull_normals`.
-    """
-    if cx < world_hull[0, 0] or cx > world_hull[world_hull.shape[0] - 1, 0]:
-        return 1e9, 0.0, 0.0
-    j = _hull_segment(world_hull, cx)
-    nx, nz = normals[j, 0], normals[j, 1]
-    return (cx - world_hull[j, 0]) * nx + (cz - world_hull[j, 1]) * nz, nx, nz
-
-
-@njit(cache=True, inline='always')
 def plate_distance(cx, cz, edge, top, zbot):
     """Signed distance of a point from the plate, and the outward normal.
 
@@ -320,8 +308,8 @@ def _outline(q, size, a, corners):
 def _clear_of_hull(corners, x0, x1, r, world_hull, normals):
     """True when no circle of radius ``r`` within ``corners`` can touch the hull's lower boundary.
 
-    A circle touches where its distance below the segment over it
-    (:func:`hull_distance`) is under ``r`` and over -HULL_DEPTH_LIMIT. The
+    A circle touches where its distance below the line of the segment over it
+    is under ``r`` and over -HULL_DEPTH_LIMIT (:func:`_against_hull`). The
     distance is linear in the centre, so over the outline it lies between its
     values at the corners: for every segment the outline spans, either all of
     it is farther than ``r`` below, or all of it deeper than the limit.
@@ -338,28 +326,44 @@ def _clear_of_hull(corners, x0, x1, r, world_hull, normals):
 
 
 @njit(cache=True, inline='always')
-def _against_hull(q, circles, a, n, r, x0, x1, world_hull, normals, acc):
+def _against_hull(q, circles, sides, a, r, world_hull, normals, acc):
     """Circles of floe ``a`` touching the hull's lower boundary, into ``acc``.
 
-    When the whole outline (x from ``x0`` to ``x1``) lies under one segment, as under the
-    flat keel, every circle takes that segment's distance
-    (:func:`hull_distance`) without a search.
+    A circle is tested against the segment of the lower boundary over it
+    (``normals`` of :func:`hull_normals`): it touches where its distance below
+    that segment's line is under ``r`` and over -HULL_DEPTH_LIMIT (deeper is
+    taken as not touching the lower surface). Each side of the floe is a run of evenly
+    spaced circles (``sides`` of them per side), so under one segment these
+    are one interval of the run, summed in closed form
+    (:mod:`~ramming_sim.core.circle_runs`).
     """
     c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
-    j = _hull_segment(world_hull, x0 - BOX_TEST_MARGIN)
-    one_segment = (x0 - BOX_TEST_MARGIN > world_hull[0, 0]
-                   and x1 + BOX_TEST_MARGIN < world_hull[world_hull.shape[0] - 1, 0]
-                   and _hull_segment(world_hull, x1 + BOX_TEST_MARGIN) == j)
-    ax, az, nx, nz = world_hull[j, 0], world_hull[j, 1], normals[j, 0], normals[j, 1]
-    for i in range(n):
-        wx, wz = _floe_circle(q, circles, a, i, c, s)
-        if one_segment:
-            dist = (wx - ax) * nx + (wz - az) * nz
-        else:
-            dist, nx, nz = hull_distance(wx, wz, world_hull, normals)
-        depth = r - dist
-        if depth > 0.0 and dist > -HULL_DEPTH_LIMIT:
-            _accumulate(acc, depth, wx, wz, nx, nz)
+    n_segments = world_hull.shape[0] - 1
+    first = 0
+    for side in range(4):
+        count = sides[a, side]
+        if count == 0:
+            continue
+        last = count - 1
+        px, pz = _floe_circle(q, circles, a, first, c, s)
+        ex, ez = _floe_circle(q, circles, a, first + last, c, s)
+        first += count
+        dx, dz = ((ex - px) / last, (ez - pz) / last) if last > 0 else (0.0, 0.0)
+        x_low, x_high = min(px, ex), max(px, ex)
+        for j in range(n_segments):
+            left, right = world_hull[j, 0], world_hull[j + 1, 0]
+            if right < x_low or left > x_high:
+                continue
+            if j == 0:
+                left -= BOX_TEST_MARGIN
+            if j == n_segments - 1:
+                right += BOX_TEST_MARGIN
+            i0, i1 = indices_between(px, dx, left, right, 0, last)
+            ax, az, nx, nz = world_hull[j, 0], world_hull[j, 1], normals[j, 0], normals[j, 1]
+            dist0 = (px - ax) * nx + (pz - az) * nz
+            i0, i1 = indices_between(dist0, dx * nx + dz * nz, -HULL_DEPTH_LIMIT, r, i0, i1)
+            if i0 <= i1:
+                add_run_against_line(px, pz, dx, dz, i0, i1, r, ax, az, nx, nz, acc)
 
 
 @njit(cache=True, inline='always')
@@ -454,7 +458,7 @@ def detect_floe_contacts(m, d, world_hull):
     q, size, alive, columns = d.q, d.size, d.alive, d.columns
     edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
     circles, n_circles, circle_radius = d.circles, d.n_circles, d.circle_radius
-    contacts, n_contacts = d.contacts, d.n_contacts
+    sides, contacts, n_contacts = d.circle_sides, d.contacts, d.n_contacts
     normals = np.empty((world_hull.shape[0] - 1, 2))
     hull_normals(world_hull, normals)
     n = q.shape[0]
@@ -471,7 +475,7 @@ def detect_floe_contacts(m, d, world_hull):
         x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
         if not _clear_of_hull(corners, x0, x1, r, world_hull, normals):
             acc[:] = 0.0
-            _against_hull(q, circles, a, n_circles[a], r, x0, x1, world_hull, normals, acc)
+            _against_hull(q, circles, sides, a, r, world_hull, normals, acc)
             _add_contact(contacts, n_contacts, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
         if xa + reach > edge and za - reach < top:

@@ -97,6 +97,7 @@ class Data(NamedTuple):
     alive: np.ndarray       # (B,) bool
     circles: np.ndarray     # (B, MAX_CIRCLES, 2) floe contact circles, body frame
     n_circles: np.ndarray   # (B,) int
+    circle_sides: np.ndarray  # (B, 4) int, circles on each side: bottom, right, top, left
     circle_radius: np.ndarray  # (B,) m
     floe_id: np.ndarray     # (B,) int, stable id of the floe in each slot
     next_id: np.ndarray     # (1,) int, id of the next floe born
@@ -166,7 +167,8 @@ def new_data(scenario, model):
         inv_mass=np.zeros(n_bodies), inv_inertia=np.zeros(n_bodies),
         size=np.zeros((n_bodies, 2)), alive=np.zeros(n_bodies, dtype=np.bool_),
         circles=np.zeros((n_bodies, MAX_CIRCLES, 2)),
-        n_circles=np.zeros(n_bodies, dtype=np.int64), circle_radius=np.zeros(n_bodies),
+        n_circles=np.zeros(n_bodies, dtype=np.int64),
+        circle_sides=np.zeros((n_bodies, 4), dtype=np.int64), circle_radius=np.zeros(n_bodies),
         floe_id=np.zeros(n_bodies, dtype=np.int64), next_id=np.ones(1, dtype=np.int64),
         plate=np.zeros(PLATE_FIELDS), next_plate=np.zeros(PLATE_FIELDS),
         columns=np.zeros(n_columns),
