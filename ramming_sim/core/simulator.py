@@ -9,6 +9,7 @@ back. Thrust is per metre of breadth (N/m) here, as in the paper.
 
 from dataclasses import dataclass, replace
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -77,9 +78,12 @@ class Floe:
     vz: float
 
 
-@dataclass(frozen=True)
-class Sample:
-    """Outputs averaged over the steps of one :meth:`Simulator.advance` call, and its thrust."""
+class Sample(NamedTuple):
+    """Outputs averaged over the steps of one :meth:`Simulator.advance` call, and its thrust.
+
+    A NamedTuple: one is made per 0.01 s sample, and a frozen dataclass cost
+    several times as much to build.
+    """
 
     contact: np.ndarray     # (3,) force x, z (N/m) and pitch moment (N m/m), bow-up positive
     friction: np.ndarray    # (3,)
@@ -234,14 +238,11 @@ class Simulator:
                 for t, f, p, x, length, i, w in rows]
 
     def _make_sample(self, mean, thrust):
-        return Sample(contact=mean[_CONTACT].copy(), friction=mean[_FRICTION].copy(),
-                      plate_vertical=float(mean[OUT_PLATE_VERTICAL]),
-                      plate_load=float(mean[OUT_PLATE_LOAD]),
-                      contact_width=float(mean[OUT_CONTACT_WIDTH]),
-                      crush_length=float(mean[OUT_CRUSH_LENGTH]),
-                      touching=bool(mean[OUT_TOUCHING] > 0.0),
-                      plate_touching=bool(mean[OUT_PLATE_TOUCHING] > 0.0),
-                      floe_touching=bool(mean[OUT_FLOE_TOUCHING] > 0.0), thrust=thrust)
+        out = mean.tolist()
+        return Sample(mean[_CONTACT].copy(), mean[_FRICTION].copy(), out[OUT_PLATE_VERTICAL],
+                      out[OUT_PLATE_LOAD], out[OUT_CONTACT_WIDTH], out[OUT_CRUSH_LENGTH],
+                      out[OUT_TOUCHING] > 0.0, out[OUT_PLATE_TOUCHING] > 0.0,
+                      out[OUT_FLOE_TOUCHING] > 0.0, thrust)
 
     # --- floes ------------------------------------------------------------------------
     def add_floe(self, x, z, length, thickness, angle=0.0):
