@@ -134,14 +134,16 @@ def test_bad_start_up_parameters_exit_2_with_one_line(ros_env, tmp_path):
 def acceleration(probe, window, settle=1.0):
     """(fitted dvx/dt, mean v|v|) of the odometry over ``window`` simulated seconds.
 
-    The probe first takes what is queued (a backlog would hold odometry from
-    before the last thrust change), then lets ``settle`` simulated seconds go by.
+    Call it once the node reports the new thrust applied. The window starts
+    ``settle`` simulated seconds after a pause taken then: the pause's instant
+    is after the thrust change, whatever backlog of older odometry the probe
+    still holds, and the fit takes only odometry stamped within the window.
     """
-    assert probe.drain()
-    assert probe.spin_simulated('odom', settle)
-    probe.received['odom'].clear()
-    assert probe.spin_simulated('odom', window)
-    odom = probe.messages('odom')
+    start = pause(probe, ('odom',)) + settle
+    assert probe.call(SetBool, f'/{NODE}/pause', SetBool.Request(data=False)).success
+    assert probe.spin_until(lambda: probe.newest_time('odom') >= start + window, 60.0)
+    odom = [m for m in probe.messages('odom')
+            if start <= seconds(m.header.stamp) <= start + window + 1e-9]
     t = stamps(odom)
     v = np.array([m.twist.twist.linear.x for m in odom])
     return np.polyfit(t, v, 1)[0], float(np.mean(v * np.abs(v)))

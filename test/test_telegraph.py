@@ -74,11 +74,14 @@ def test_node_maps_each_order_to_its_thrust_and_stops_at_the_end(ros_env, tmp_pa
             probe.spin_until(lambda: probe.received['/thrust_cmd'], 0.5)
         assert probe.messages('/thrust_cmd')[-1].data == 0.0
         for order in ORDERS:
+            # a 'stop' of the handshake typed twice may still be on its way: each order
+            # must come out as its thrust, not necessarily as the first message after it
             probe.clear()
             process.stdin.write(order.replace('_', ' ') + '\n')
             process.stdin.flush()
-            _wait_for(probe, 1)
-            assert probe.messages('/thrust_cmd')[-1].data == table[order], order
+            assert probe.spin_until(lambda: probe.messages('/thrust_cmd') and probe.messages(
+                '/thrust_cmd')[-1].data == table[order], 10.0), (
+                order, [m.data for m in probe.messages('/thrust_cmd')])
         process.stdin.write('full ahead\nnonsense\n')
         process.stdin.flush()
         probe.clear()
