@@ -209,7 +209,10 @@ def test_sim_and_autopilot_killed_while_ramming(probe, ros_env, tmp_path):
         assert probe.spin_until(lambda: 'no odom for' in logs['recorder'].read_text(), 30.0)
         at_warning = len(new_odom())    # the recorder heard the new sim: give it 2 s simulated
         assert probe.spin_until(lambda: len(new_odom()) >= at_warning + 200, 30.0)
-        assert _thrusts(probe)[-1][1] == 0.0
+        # the new sim applies 0 N; the probe may still hold older /thrust messages in its
+        # queue (once it reported 1.6 MN here), so it spins until its newest is the sim's now
+        assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0), \
+            _thrusts(probe)[-5:]
     finally:
         for name, process in processes.items():
             stop_node(process, logs[name])
