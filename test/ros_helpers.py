@@ -110,20 +110,6 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.05)
         return predicate()
 
-    def drain(self, timeout=10.0):
-        """Take every message already delivered: spin until a spin finds none waiting.
-
-        A probe that fell behind a fast publisher holds a backlog; after this
-        its newest message is the publisher's latest. False on timeout.
-        """
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            before = sum(len(log) for log in self.received.values())
-            self.executor.spin_once(timeout_sec=0.0)
-            if sum(len(log) for log in self.received.values()) == before:
-                return True
-        return False
-
     def newest_time(self, topic):
         """Simulated time (s) of the newest message on ``topic`` (its header stamp or clock)."""
         if not self.received[topic]:

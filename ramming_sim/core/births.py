@@ -29,7 +29,7 @@ def _spaced(low, high, i, n):
 
 @njit(cache=True)
 def _fill_circles(circles, sides, length, thickness, spacing):
-    """Contact circles on a floe outline (body frame); returns (count, radius, sides).
+    """Contact circles on a floe outline (body frame); returns (count, radius).
 
     Centres lie on the rectangle inset by the radius, so the circles just fill
     the outline; the spacing grows if MAX_CIRCLES would not suffice. They come
