@@ -22,7 +22,7 @@ from numba import njit
 import numpy as np
 
 from ramming_sim.cli.scenario_args import NODE_SETTINGS
-from ramming_sim.core.contact import detect_floe_contacts
+from ramming_sim.core.contact import detect_floe_contacts, floe_contact_buffers
 from ramming_sim.core.ram import SAMPLE, SAMPLE_PERIOD, campaign_steps, run_campaign
 from ramming_sim.core.simulator import Simulator
 from ramming_sim.core.step import _contacts, _failure, _forces, _impulses, _integrate
@@ -57,6 +57,7 @@ def _restore(d, saved):
 @njit(cache=True)
 def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, forces, corners):
     """``repeats`` times: restore ``saved``, then run the first ``prefix`` stages."""
+    contact_buffers = floe_contact_buffers(d.q.shape[0], m.hull.shape[0])
     for _ in range(repeats):
         _restore(d, saved)
         if prefix >= 1:
@@ -65,7 +66,7 @@ def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, forces, corner
             _contacts(m, d.q, d.v, d.plate, d.columns, d.out, world_hull, forces)
             d.n_contacts[0] = 0
             if d.alive[1:].any():
-                detect_floe_contacts(m, d, world_hull)
+                detect_floe_contacts(m, d, world_hull, contact_buffers)
         if prefix >= 3:
             _impulses(m, d.q, d.v, d.alive, d.inv_mass, d.inv_inertia, forces, d.contacts,
                       d.n_contacts[0], d.out)

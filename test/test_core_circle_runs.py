@@ -8,7 +8,7 @@ replace, on random runs and on the corner cases of the interval.
 import numpy as np
 import pytest
 
-from ramming_sim.core.circle_runs import add_run_against_line, indices_between
+from ramming_sim.core.circle_runs import add_run_against_line, indices_between, indices_in_box
 
 
 def _brute_interval(start, step, low, high, first, last):
@@ -39,6 +39,26 @@ def test_interval_ends_on_the_bounds_are_excluded():
     assert indices_between(10.0, -1.0, 2.0, 5.0, 0, 10) == (6, 7)
     lo, hi = indices_between(0.0, 1.0, 20.0, 30.0, 0, 10)
     assert hi < lo
+
+
+@pytest.mark.parametrize('seed', range(3))
+def test_box_interval_is_that_of_testing_every_point(seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(1000):
+        px, pz = rng.uniform(-10, 10, 2)
+        dx, dz = rng.uniform(-1, 1, 2) * rng.choice([1.0, 0.0], 2)
+        x_low, z_low = rng.uniform(-12, 8, 2)
+        x_high, z_high = x_low + rng.uniform(0, 10), z_low + rng.uniform(0, 10)
+        if rng.uniform() < 0.3:
+            x_high = np.inf
+        last = int(rng.integers(-1, 60))
+        inside = [i for i in range(last + 1)
+                  if x_low < px + i * dx < x_high and z_low < pz + i * dz < z_high]
+        i0, i1 = indices_in_box(px, pz, dx, dz, x_low, x_high, z_low, z_high, last)
+        if inside:
+            assert (i0, i1) == (inside[0], inside[-1])
+        else:
+            assert i1 < i0
 
 
 def _accumulated(px, pz, dx, dz, i0, i1, r, ax, az, nx, nz):

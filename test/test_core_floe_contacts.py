@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from ramming_sim.core import Simulator
-from ramming_sim.core.contact import HULL_DEPTH_LIMIT, detect_floe_contacts
+from ramming_sim.core.contact import HULL_DEPTH_LIMIT, detect_floe_contacts, floe_contact_buffers
 from ramming_sim.core.geometry import to_world
 from ramming_sim.core.model import PLATE, PLATE_BOTTOM, PLATE_EDGE, PLATE_TOP, SHIP
 from ramming_sim.params import Scenario
@@ -114,7 +114,8 @@ def test_floe_contacts_are_those_of_testing_every_circle(seed):
         sim.data.alive[1:] = False
         _scatter_floes(sim, world_hull, rng)
         sim.data.n_contacts[0] = 0
-        detect_floe_contacts(sim.model, sim.data, world_hull)
+        detect_floe_contacts(sim.model, sim.data, world_hull,
+                             floe_contact_buffers(sim.data.q.shape[0], world_hull.shape[0]))
         got = sim.data.contacts[:sim.data.n_contacts[0]]
         expected = _expected_contacts(sim, world_hull)
         assert len(got) == len(expected)

@@ -50,6 +50,18 @@ def indices_between(start, step, low, high, first, last):
 
 
 @njit(cache=True, inline='always')
+def indices_in_box(px, pz, dx, dz, x_low, x_high, z_low, z_high, last):
+    """The i in [0, last] with (px, pz) + i (dx, dz) strictly inside a box, as (i0, i1).
+
+    Both coordinates are linear in i, so these i are one interval (empty if
+    i1 < i0): the intersection of :func:`indices_between` along each axis.
+    A bound may be infinite.
+    """
+    i0, i1 = indices_between(px, dx, x_low, x_high, 0, last)
+    return indices_between(pz, dz, z_low, z_high, i0, i1)
+
+
+@njit(cache=True, inline='always')
 def _squares_to(n):
     """0^2 + 1^2 + ... + n^2."""
     return n * (n + 1) * (2 * n + 1) / 6.0

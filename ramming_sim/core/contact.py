@@ -16,7 +16,7 @@ circles of one pair are merged into one contact point and normal.
 from numba import njit
 import numpy as np
 
-from .circle_runs import add_run_against_line, indices_between
+from .circle_runs import add_run_against_line, indices_between, indices_in_box
 from .flank import flank_load
 from .geometry import box_distance, boxes_apart, cross, point_velocity
 from .ice import waterline_breadth
@@ -293,9 +293,22 @@ def _floe_circle(q, circles, a, i, c, s):
 
 
 @njit(cache=True, inline='always')
-def _outline(q, size, a, corners):
+def _world_run(q, circles, a, first, last, c, s):
+    """The run of circles ``first`` .. ``first + last`` of floe ``a`` in the world.
+
+    A side of the floe's outline (:func:`~ramming_sim.core.births._fill_circles`):
+    its first and last centres and the spacing from one circle to the next.
+    """
+    px, pz = _floe_circle(q, circles, a, first, c, s)
+    ex, ez = _floe_circle(q, circles, a, first + last, c, s)
+    dx, dz = ((ex - px) / last, (ez - pz) / last) if last > 0 else (0.0, 0.0)
+    return px, pz, ex, ez, dx, dz
+
+
+@njit(cache=True, inline='always')
+def _outline(q, turn, size, a, corners):
     """World corners of floe ``a``'s outline (4, 2), which holds every circle centre."""
-    c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
+    c, s = turn[a, 0], turn[a, 1]
     hx, hz = 0.5 * size[a, 0], 0.5 * size[a, 1]
     for k in range(4):
         lx = hx if k == 1 or k == 2 else -hx
@@ -326,7 +339,7 @@ def _clear_of_hull(corners, x0, x1, r, world_hull, normals):
 
 
 @njit(cache=True, inline='always')
-def _against_hull(q, circles, sides, a, r, world_hull, normals, acc):
+def _against_hull(q, turn, circles, sides, a, r, world_hull, normals, acc):
     """Circles of floe ``a`` touching the hull's lower boundary, into ``acc``.
 
     A circle is tested against the segment of the lower boundary over it
@@ -337,7 +350,7 @@ def _against_hull(q, circles, sides, a, r, world_hull, normals, acc):
     are one interval of the run, summed in closed form
     (:mod:`~ramming_sim.core.circle_runs`).
     """
-    c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
+    c, s = turn[a, 0], turn[a, 1]
     n_segments = world_hull.shape[0] - 1
     first = 0
     for side in range(4):
@@ -345,10 +358,8 @@ def _against_hull(q, circles, sides, a, r, world_hull, normals, acc):
         if count == 0:
             continue
         last = count - 1
-        px, pz = _floe_circle(q, circles, a, first, c, s)
-        ex, ez = _floe_circle(q, circles, a, first + last, c, s)
+        px, pz, ex, ez, dx, dz = _world_run(q, circles, a, first, last, c, s)
         first += count
-        dx, dz = ((ex - px) / last, (ez - pz) / last) if last > 0 else (0.0, 0.0)
         x_low, x_high = min(px, ex), max(px, ex)
         for j in range(n_segments):
             left, right = world_hull[j, 0], world_hull[j + 1, 0]
@@ -367,38 +378,53 @@ def _against_hull(q, circles, sides, a, r, world_hull, normals, acc):
 
 
 @njit(cache=True, inline='always')
-def _against_plate(m, q, circles, a, n, r, columns, edge, top, bottom, acc):
+def _against_plate(m, q, turn, circles, sides, a, r, columns, edge, top, bottom, acc):
     """Circles of floe ``a`` touching the plate, into ``acc``.
 
     No column top is above the plate's ``top``, so a circle farther than
     ``r`` ahead of the edge, above the top or below the bottom cannot touch
-    (:func:`plate_distance`) and needs no column looked up.
+    (:func:`plate_distance`) and needs no column looked up. On each side's
+    run of circles those that can touch are one interval
+    (:func:`~ramming_sim.core.circle_runs.indices_in_box`, with a margin for
+    rounding); only these are tested, each as before.
     """
-    c, s = np.cos(q[a, 2]), np.sin(q[a, 2])
-    for i in range(n):
-        wx, wz = _floe_circle(q, circles, a, i, c, s)
-        if (wx < edge - r - BOX_TEST_MARGIN or wz > top + r + BOX_TEST_MARGIN
-                or wz < bottom - r - BOX_TEST_MARGIN):
+    c, s = turn[a, 0], turn[a, 1]
+    grow = r + 2.0 * BOX_TEST_MARGIN
+    first = 0
+    for side in range(4):
+        count = sides[a, side]
+        if count == 0:
             continue
-        column = int((wx - edge) / m.column_spacing)
-        top_here = columns[column] if 0 <= column < columns.shape[0] else top
-        dist, nx, nz = plate_distance(wx, wz, edge, top_here, bottom)
-        depth = r - dist
-        if depth > 0.0:
-            _accumulate(acc, depth, wx, wz, nx, nz)
+        px, pz, _, _, dx, dz = _world_run(q, circles, a, first, count - 1, c, s)
+        i0, i1 = indices_in_box(px, pz, dx, dz, edge - grow, np.inf, bottom - grow, top + grow,
+                                count - 1)
+        for i in range(first + i0, first + i1 + 1):
+            wx, wz = _floe_circle(q, circles, a, i, c, s)
+            if (wx < edge - r - BOX_TEST_MARGIN or wz > top + r + BOX_TEST_MARGIN
+                    or wz < bottom - r - BOX_TEST_MARGIN):
+                continue
+            column = int((wx - edge) / m.column_spacing)
+            top_here = columns[column] if 0 <= column < columns.shape[0] else top
+            dist, nx, nz = plate_distance(wx, wz, edge, top_here, bottom)
+            depth = r - dist
+            if depth > 0.0:
+                _accumulate(acc, depth, wx, wz, nx, nz)
+        first += count
 
 
 @njit(cache=True, inline='always')
-def _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, sign, acc):
+def _circles_against_floe(q, turn, size, circles, sides, circle_radius, a, b, sign, acc):
     """Circles of floe ``a`` inside floe ``b``; normals out of ``b`` times ``sign``.
 
     A circle can reach into ``b`` only with its centre in ``b``'s box grown
     by the radius; in ``a``'s own frame that box lies within a rectangle
-    around ``b``'s centre (``reach_x``, ``reach_z``), and a circle outside it
-    is passed over before it is put in world coordinates.
+    around ``b``'s centre (``reach_x``, ``reach_z``). On each side's run of
+    circles those within it are one interval
+    (:func:`~ramming_sim.core.circle_runs.indices_in_box`, with a margin for
+    rounding); only these are put in world coordinates and tested.
     """
-    ca, sa = np.cos(q[a, 2]), np.sin(q[a, 2])
-    cb, sb = np.cos(q[b, 2]), np.sin(q[b, 2])
+    ca, sa = turn[a, 0], turn[a, 1]
+    cb, sb = turn[b, 0], turn[b, 1]
     hx, hz = 0.5 * size[b, 0], 0.5 * size[b, 1]
     r = circle_radius[a]
     dx, dz = q[b, 0] - q[a, 0], q[b, 1] - q[a, 1]
@@ -406,21 +432,34 @@ def _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, sign
     cr, sr = abs(ca * cb + sa * sb), abs(ca * sb - sa * cb)
     reach_x = (hx + r) * cr + (hz + r) * sr + BOX_TEST_MARGIN
     reach_z = (hx + r) * sr + (hz + r) * cr + BOX_TEST_MARGIN
-    for i in range(n_circles[a]):
-        if abs(circles[a, i, 0] - bx) > reach_x or abs(circles[a, i, 1] - bz) > reach_z:
+    grow_x, grow_z = reach_x + BOX_TEST_MARGIN, reach_z + BOX_TEST_MARGIN
+    first = 0
+    for side in range(4):
+        count = sides[a, side]
+        if count == 0:
             continue
-        wx, wz = _floe_circle(q, circles, a, i, ca, sa)
-        dx, dz = wx - q[b, 0], wz - q[b, 1]
-        lx, lz = cb * dx + sb * dz, -sb * dx + cb * dz
-        dist, nlx, nlz = box_distance(lx, lz, hx, hz)
-        depth = r - dist
-        if depth > 0.0:
-            nx, nz = cb * nlx - sb * nlz, sb * nlx + cb * nlz
-            _accumulate(acc, depth, wx, wz, nx * sign, nz * sign)
+        last = count - 1
+        px, pz = circles[a, first, 0], circles[a, first, 1]
+        sx, sz = ((circles[a, first + last, 0] - px) / last,
+                  (circles[a, first + last, 1] - pz) / last) if last > 0 else (0.0, 0.0)
+        i0, i1 = indices_in_box(px, pz, sx, sz, bx - grow_x, bx + grow_x, bz - grow_z,
+                                bz + grow_z, last)
+        for i in range(first + i0, first + i1 + 1):
+            if abs(circles[a, i, 0] - bx) > reach_x or abs(circles[a, i, 1] - bz) > reach_z:
+                continue
+            wx, wz = _floe_circle(q, circles, a, i, ca, sa)
+            ex, ez = wx - q[b, 0], wz - q[b, 1]
+            lx, lz = cb * ex + sb * ez, -sb * ex + cb * ez
+            dist, nlx, nlz = box_distance(lx, lz, hx, hz)
+            depth = r - dist
+            if depth > 0.0:
+                nx, nz = cb * nlx - sb * nlz, sb * nlx + cb * nlz
+                _accumulate(acc, depth, wx, wz, nx * sign, nz * sign)
+        first += count
 
 
 @njit(cache=True, inline='always')
-def _floes_apart(q, size, circle_radius, a, b):
+def _floes_apart(q, turn, size, circle_radius, a, b):
     """True when no circle of floe ``a`` or ``b`` can reach into the other (a box test).
 
     Each floe's circles lie within its outline, and a circle touches the
@@ -430,10 +469,9 @@ def _floes_apart(q, size, circle_radius, a, b):
     circle test of the pair would find nothing.
     """
     grow = max(circle_radius[a], circle_radius[b]) + BOX_TEST_MARGIN
-    return boxes_apart(q[a, 0], q[a, 1], np.cos(q[a, 2]), np.sin(q[a, 2]),
-                       0.5 * size[a, 0] + grow, 0.5 * size[a, 1] + grow, q[b, 0], q[b, 1],
-                       np.cos(q[b, 2]), np.sin(q[b, 2]), 0.5 * size[b, 0] + grow,
-                       0.5 * size[b, 1] + grow)
+    return boxes_apart(q[a, 0], q[a, 1], turn[a, 0], turn[a, 1], 0.5 * size[a, 0] + grow,
+                       0.5 * size[a, 1] + grow, q[b, 0], q[b, 1], turn[b, 0], turn[b, 1],
+                       0.5 * size[b, 0] + grow, 0.5 * size[b, 1] + grow)
 
 
 @njit(cache=True, inline='always')
@@ -443,7 +481,18 @@ def _reach(size, a):
 
 
 @njit(cache=True, inline='always')
-def detect_floe_contacts(m, d, world_hull):
+def floe_contact_buffers(n_bodies, n_hull_points):
+    """Work arrays of :func:`detect_floe_contacts`, made once per run of steps, not per step.
+
+    The hull segments' normals, each body's cosine and sine of its angle, a
+    floe outline's corners and one merged contact's sums.
+    """
+    return (np.empty((n_hull_points - 1, 2)), np.empty((n_bodies, 2)), np.empty((4, 2)),
+            np.zeros(6))
+
+
+@njit(cache=True, inline='always')
+def detect_floe_contacts(m, d, world_hull, buffers):
     """Circle contacts of every live floe with the ship, the plate and other floes.
 
     They are appended to ``d.contacts``; the caller empties it first. The
@@ -453,34 +502,37 @@ def detect_floe_contacts(m, d, world_hull):
     circle centre, so these tests never drop a contact the circles would
     find, and the contacts are those of testing every circle. The arrays of
     ``d`` are taken out once: handing ``d`` itself on costs the compiled
-    code a reference count per array.
+    code a reference count per array. The cosine and sine of each floe's
+    angle are taken once (``turn``), not once per test. ``buffers`` are
+    those of :func:`floe_contact_buffers`.
     """
     q, size, alive, columns = d.q, d.size, d.alive, d.columns
     edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
-    circles, n_circles, circle_radius = d.circles, d.n_circles, d.circle_radius
+    circles, circle_radius = d.circles, d.circle_radius
     sides, contacts, n_contacts = d.circle_sides, d.contacts, d.n_contacts
-    normals = np.empty((world_hull.shape[0] - 1, 2))
+    normals, turn, corners, acc = buffers
     hull_normals(world_hull, normals)
     n = q.shape[0]
-    corners = np.empty((4, 2))
-    acc = np.zeros(6)
+    for a in range(1, n):
+        if alive[a]:
+            turn[a, 0], turn[a, 1] = np.cos(q[a, 2]), np.sin(q[a, 2])
     for a in range(1, n):
         if not alive[a]:
             continue
         reach = _reach(size, a)
         xa, za = q[a, 0], q[a, 1]
         r = circle_radius[a]
-        _outline(q, size, a, corners)
+        _outline(q, turn, size, a, corners)
         x0 = min(min(corners[0, 0], corners[1, 0]), min(corners[2, 0], corners[3, 0]))
         x1 = max(max(corners[0, 0], corners[1, 0]), max(corners[2, 0], corners[3, 0]))
         if not _clear_of_hull(corners, x0, x1, r, world_hull, normals):
             acc[:] = 0.0
-            _against_hull(q, circles, sides, a, r, world_hull, normals, acc)
+            _against_hull(q, turn, circles, sides, a, r, world_hull, normals, acc)
             _add_contact(contacts, n_contacts, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
         if xa + reach > edge and za - reach < top:
             acc[:] = 0.0
-            _against_plate(m, q, circles, a, n_circles[a], r, columns, edge, top, bottom, acc)
+            _against_plate(m, q, turn, circles, sides, a, r, columns, edge, top, bottom, acc)
             _add_contact(contacts, n_contacts, a, PLATE, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
         for b in range(a + 1, n):
@@ -488,10 +540,10 @@ def detect_floe_contacts(m, d, world_hull):
                 continue
             if np.hypot(q[b, 0] - xa, q[b, 1] - za) > reach + _reach(size, b):
                 continue
-            if _floes_apart(q, size, circle_radius, a, b):
+            if _floes_apart(q, turn, size, circle_radius, a, b):
                 continue
             acc[:] = 0.0
-            _circles_against_floe(q, size, circles, n_circles, circle_radius, a, b, 1.0, acc)
-            _circles_against_floe(q, size, circles, n_circles, circle_radius, b, a, -1.0, acc)
+            _circles_against_floe(q, turn, size, circles, sides, circle_radius, a, b, 1.0, acc)
+            _circles_against_floe(q, turn, size, circles, sides, circle_radius, b, a, -1.0, acc)
             _add_contact(contacts, n_contacts, a, b, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])

@@ -17,7 +17,7 @@ from numba import njit
 import numpy as np
 
 from .births import break_plate, retire_far_floes
-from .contact import crush_plate, detect_floe_contacts
+from .contact import crush_plate, detect_floe_contacts, floe_contact_buffers
 from .hydro import floe_forces, ship_forces
 from .ice import bearing_capacity, edge_response_time
 from .impulse import apply_impulses, correct_positions
@@ -166,13 +166,14 @@ def run_steps(m, d, thrust, n_steps, mean):
     world_hull = np.empty_like(m.hull)
     forces = np.zeros((d.q.shape[0], 3))
     corners = np.zeros((4, 2))
+    buffers = floe_contact_buffers(d.q.shape[0], m.hull.shape[0])
     mean[:] = 0.0
     for k in range(n_steps):
         _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners)
         _contacts(m, d.q, d.v, d.plate, d.columns, d.out, world_hull, forces)
         d.n_contacts[0] = 0
         if d.alive[1:].any():
-            detect_floe_contacts(m, d, world_hull)
+            detect_floe_contacts(m, d, world_hull, buffers)
         _impulses(m, d.q, d.v, d.alive, d.inv_mass, d.inv_inertia, forces, d.contacts,
                   d.n_contacts[0], d.out)
         _integrate(m, d.q, d.v, d.alive, d.inv_mass, d.contacts, d.n_contacts[0], d.time)
