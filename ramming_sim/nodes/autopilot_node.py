@@ -168,6 +168,11 @@ class AutopilotNode(CheckedParameters, Node):
         """Command 0 thrust until the sim reports 0 N applied on ``thrust`` (or a timeout).
 
         While odom is silent the 0 N goes out once, not repeated into the void.
+        A 0 N on ``thrust`` can also be a new sim's own initial one, published
+        before it applied an older order of this node; so before the node
+        exits, its 0 N is waited on until the sim's reader has acknowledged
+        it, as its results are. The sim applies orders in the order they were
+        sent, so once the 0 N is acknowledged it is the order that stands.
         """
         self.stopped = True
         self.pilot.thrust = 0.0
@@ -181,8 +186,9 @@ class AutopilotNode(CheckedParameters, Node):
             self.command(time.monotonic())
         confirmed = 'applied' if applied and applied[-1] == 0.0 else 'not confirmed by the sim'
         # a result published just before the exit dies with the node unless its readers
-        # (the recorder, the demo) have it: transient local lasts only as long as the writer
-        for publisher in (self.ram_pub, self.phase_pub):
+        # (the sim, the recorder, the demo) have it: transient local lasts only as long as
+        # the writer
+        for publisher in (self.thrust_pub, self.ram_pub, self.phase_pub):
             publisher.wait_for_all_acked(Duration(seconds=RESULTS_ACK_TIMEOUT))
         self.get_logger().info(
             f'stopped ({reason}): thrust_cmd 0 N sent, {confirmed}; '
