@@ -22,7 +22,7 @@ from numba import njit
 import numpy as np
 
 from ramming_sim.cli.scenario_args import NODE_SETTINGS
-from ramming_sim.core.contact import detect_floe_contacts, floe_contact_buffers
+from ramming_sim.core.floe_contacts import detect_floe_contacts, floe_contact_buffers
 from ramming_sim.core.ram import SAMPLE, SAMPLE_PERIOD, campaign_steps, run_campaign
 from ramming_sim.core.simulator import Simulator
 from ramming_sim.core.step import _contacts, _failure, _forces, _impulses, _integrate

@@ -62,7 +62,7 @@ def test_box_interval_is_that_of_testing_every_point(seed):
 
 
 def _accumulated(px, pz, dx, dz, i0, i1, r, ax, az, nx, nz):
-    """The merged-contact sums of the circles one at a time, as contact._accumulate adds them."""
+    """The merged-contact sums of the circles one at a time, as floe_contacts._accumulate does."""
     acc = np.zeros(6)
     for i in range(i0, i1 + 1):
         wx, wz = px + i * dx, pz + i * dz

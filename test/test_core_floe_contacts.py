@@ -1,6 +1,6 @@
 """Floe circle contacts: the outline tests that skip work never drop a contact.
 
-:func:`~ramming_sim.core.contact.detect_floe_contacts` tests a floe's circles
+:func:`~ramming_sim.core.floe_contacts.detect_floe_contacts` tests a floe's circles
 against the hull, the plate or another floe only when a test on the outlines
 leaves a contact possible. Here every circle of every floe is tested by an
 independent numpy version of the paper's circle detection, on floes thrown at
@@ -12,7 +12,11 @@ import numpy as np
 import pytest
 
 from ramming_sim.core import Simulator
-from ramming_sim.core.contact import HULL_DEPTH_LIMIT, detect_floe_contacts, floe_contact_buffers
+from ramming_sim.core.floe_contacts import (
+    HULL_DEPTH_LIMIT,
+    detect_floe_contacts,
+    floe_contact_buffers,
+)
 from ramming_sim.core.geometry import to_world
 from ramming_sim.core.model import PLATE, PLATE_BOTTOM, PLATE_EDGE, PLATE_TOP, SHIP
 from ramming_sim.params import Scenario

@@ -5,7 +5,7 @@ along a straight line (:func:`~ramming_sim.core.births._fill_circles`). Against
 a straight surface, such as one segment of the hull's lower boundary, the
 signed distance of circle i of a run is linear in i, so the circles that
 penetrate form one interval of i and their depth-weighted sums (the merged
-contact of :func:`~ramming_sim.core.contact._accumulate`) are sums of i and
+contact of :func:`~ramming_sim.core.floe_contacts._accumulate`) are sums of i and
 i^2: the same contact as testing each circle, for a few operations per run
 instead of a few per circle.
 """
@@ -75,7 +75,7 @@ def add_run_against_line(px, pz, dx, dz, i0, i1, r, ax, az, nx, nz, acc):
     ``r``; the line passes through (ax, az) with the unit normal (nx, nz)
     pointing away from the body the circles press into. Each circle adds its
     depth r - dist times its centre, times the normal, and its depth, as
-    :func:`~ramming_sim.core.contact._accumulate` does one circle at a time.
+    :func:`~ramming_sim.core.floe_contacts._accumulate` does one circle at a time.
     """
     px, pz = px + i0 * dx, pz + i0 * dz
     n = i1 - i0

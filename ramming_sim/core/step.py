@@ -17,7 +17,8 @@ from numba import njit
 import numpy as np
 
 from .births import break_plate, retire_far_floes
-from .contact import crush_plate, detect_floe_contacts, floe_contact_buffers
+from .contact import crush_plate
+from .floe_contacts import detect_floe_contacts, floe_contact_buffers
 from .hydro import floe_forces, ship_forces
 from .ice import bearing_capacity, edge_response_time
 from .impulse import apply_impulses, correct_positions
