@@ -207,8 +207,10 @@ def test_sim_and_autopilot_killed_while_ramming(probe, ros_env, tmp_path):
         assert processes['pilot2'].wait(60) == EXIT_LINK_LOST
         new_odom = lambda: [m for t, m in probe.received['/odom'] if t > restarted_wall]  # noqa
         assert probe.spin_until(lambda: 'no odom for' in logs['recorder'].read_text(), 30.0)
-        at_warning = len(new_odom())    # the recorder heard the new sim: give it 2 s simulated
-        assert probe.spin_until(lambda: len(new_odom()) >= at_warning + 200, 30.0)
+        # the recorder heard the new sim: give it 4 s simulated, of which the bag must hold 1 s
+        # (once, in CI beside test_ros_package's kernel compiles, it held 0.92 s after 2 s)
+        at_warning = len(new_odom())
+        assert probe.spin_until(lambda: len(new_odom()) >= at_warning + 400, 30.0)
         # the new sim applies 0 N; the probe may still hold older /thrust messages in its
         # queue (once it reported 1.6 MN here), so it spins until its newest is the sim's now
         assert probe.spin_until(lambda: _thrusts(probe)[-1][1] == 0.0, 10.0), \
