@@ -113,6 +113,12 @@ def _run_of_side(sides, a, side):
 
 
 @njit(cache=True, inline='always')
+def _spacing(px, pz, ex, ez, last):
+    """Step from one circle to the next of a run whose first and last centres are given."""
+    return ((ex - px) / last, (ez - pz) / last) if last > 0 else (0.0, 0.0)
+
+
+@njit(cache=True, inline='always')
 def _world_run(q, circles, a, first, last, c, s):
     """The run of circles ``first`` .. ``first + last`` of floe ``a`` in the world.
 
@@ -121,7 +127,7 @@ def _world_run(q, circles, a, first, last, c, s):
     """
     px, pz = _floe_circle(q, circles, a, first, c, s)
     ex, ez = _floe_circle(q, circles, a, first + last, c, s)
-    dx, dz = ((ex - px) / last, (ez - pz) / last) if last > 0 else (0.0, 0.0)
+    dx, dz = _spacing(px, pz, ex, ez, last)
     return px, pz, ex, ez, dx, dz
 
 
@@ -255,8 +261,8 @@ def _circles_against_floe(q, turn, size, circles, sides, circle_radius, a, b, si
             continue
         last = count - 1
         px, pz = circles[a, first, 0], circles[a, first, 1]
-        sx, sz = ((circles[a, first + last, 0] - px) / last,
-                  (circles[a, first + last, 1] - pz) / last) if last > 0 else (0.0, 0.0)
+        sx, sz = _spacing(px, pz, circles[a, first + last, 0], circles[a, first + last, 1],
+                          last)
         i0, i1 = indices_in_box(px, pz, sx, sz, bx - grow_x, bx + grow_x, bz - grow_z,
                                 bz + grow_z, last)
         for i in range(first + i0, first + i1 + 1):
