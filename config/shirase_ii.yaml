@@ -23,6 +23,9 @@
       resistance_coefficient: 1460.0   # N s^2/m^2 per m breadth: 1250 kN at 10.75 kt
       waterline_entrance_angle_deg: 30.0   # deg, half-angle of the bow waterlines at the stem
       flare_angle_deg: 15.0        # deg from vertical, bow sections: calibrated (docs/model.md)
+      surge_added_mass: 0.0        # of the ship's mass (0 = none, as the paper; Lamb: 0.06)
+      heave_added_mass: 0.0        # of the ship's mass (Lamb: 0.9)
+      pitch_added_inertia: 0.0     # of the ship's pitch inertia (Lamb: 0.7)
     ice:
       thickness: 4.0               # m
       density: 916.0               # kg/m^3

@@ -105,6 +105,18 @@ class ShipParams(_Validated):
     flare_angle_deg: float = _p(15.0, 0.0, 80.0, 'deg',
                                 "flare of the bow's sides from the vertical in a transverse "
                                 'section (flank_crushing)', low_open=False)
+    surge_added_mass: float = _p(0.0, 0.0, 1.0, '1',
+                                 "added mass of the water in surge, a fraction of the ship's "
+                                 "mass (0 = none, the paper; 0.06 by Lamb's spheroid)",
+                                 low_open=False)
+    heave_added_mass: float = _p(0.0, 0.0, 5.0, '1',
+                                 "added mass of the water in heave, a fraction of the ship's "
+                                 "mass (0 = none, the paper; 0.9 by Lamb's spheroid)",
+                                 low_open=False)
+    pitch_added_inertia: float = _p(0.0, 0.0, 5.0, '1',
+                                    "added moment of inertia of the water in pitch, a fraction "
+                                    "of the ship's (0 = none, the paper; 0.7 by Lamb's spheroid)",
+                                    low_open=False)
 
 @dataclass(frozen=True)
 class IceParams(_Validated):

@@ -34,6 +34,9 @@ READINGS = {
     'snow 0.5 m on the ice': {'ice.snow_thickness': 0.5},
     'snow 10 %': {},
     'snow 20 %': {},
+    'ship added mass (Lamb)': {'ship.surge_added_mass': 0.06, 'ship.heave_added_mass': 0.9,
+                               'ship.pitch_added_inertia': 0.7},
+    'surge added mass only': {'ship.surge_added_mass': 0.06},
     'paper': preset('paper'),
 }
 #: the readings with snow: reading -> (share of the EM reading that is snow, or None;

@@ -1,4 +1,8 @@
-"""The ship floats level at design draft; heave and pitch periods from the waterplane."""
+"""The ship floats level at design draft; heave and pitch periods from the waterplane.
+
+With added masses the periods lengthen by sqrt(1 + a) and thrust accelerates the
+ship by T / (m (1 + a_11)).
+"""
 
 import math
 
@@ -35,20 +39,32 @@ def test_ship_at_rest_floats_level_at_design_draft():
     assert keel == pytest.approx(-sim.scenario.ship.design_draft, abs=2e-3)
 
 
-def test_heave_period_matches_waterplane_stiffness():
-    sim = open_water_simulator()
+@pytest.mark.parametrize('added', [0.0, 1.0])
+def test_heave_period_matches_waterplane_stiffness(added):
+    sim = open_water_simulator(**{'ship.heave_added_mass': added})
     sim.data.q[0, 1] += 0.5
     heave, dt = _record(sim, 40.0, 1)
-    expected = 2 * math.pi * math.sqrt(sim.hull.mass / sim.hull.heave_stiffness)
+    expected = 2 * math.pi * math.sqrt(sim.hull.mass * (1.0 + added) / sim.hull.heave_stiffness)
     assert _period(heave, dt) == pytest.approx(expected, rel=0.05)
 
 
-def test_pitch_period_matches_waterplane_stiffness():
-    sim = open_water_simulator()
+@pytest.mark.parametrize('added', [0.0, 1.0])
+def test_pitch_period_matches_waterplane_stiffness(added):
+    sim = open_water_simulator(**{'ship.pitch_added_inertia': added})
     sim.data.q[0, 2] += math.radians(0.5)
     pitch, dt = _record(sim, 40.0, 2)
-    expected = 2 * math.pi * math.sqrt(sim.hull.inertia / sim.hull.pitch_stiffness)
+    expected = 2 * math.pi * math.sqrt(sim.hull.inertia * (1.0 + added)
+                                       / sim.hull.pitch_stiffness)
     assert _period(pitch, dt) == pytest.approx(expected, rel=0.05)
+
+
+@pytest.mark.parametrize('added', [0.0, 0.05])
+def test_thrust_accelerates_the_ship_and_its_surge_added_mass(added):
+    sim = open_water_simulator(**{'ship.surge_added_mass': added})
+    thrust = 40.0e3
+    sim.advance(2000, thrust)               # one second from rest
+    acceleration = ship_state(sim)[3]
+    assert acceleration == pytest.approx(thrust / (sim.hull.mass * (1.0 + added)), rel=1e-3)
 
 
 def test_ship_mass_is_displacement_per_breadth():

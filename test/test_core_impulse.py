@@ -1,4 +1,7 @@
-"""Eq. 6: an impulse between two free bodies conserves momentum and gives restitution."""
+"""Eq. 6: an impulse between two free bodies conserves momentum and gives restitution.
+
+Also with a ship whose added masses make its inertia differ in x and z.
+"""
 
 import numpy as np
 import pytest
@@ -24,21 +27,40 @@ def _two_floes(friction):
     return sim, (a, b), np.array([4.6, -50.4]), n
 
 
-def _momenta(d, point):
-    mass = 1.0 / d.inv_mass[1:3]
-    inertia = 1.0 / d.inv_inertia[1:3]
-    linear = (mass[:, None] * d.v[1:3, :2]).sum(axis=0)
-    r = d.q[1:3, :2] - point
-    angular = (inertia * d.v[1:3, 2] + mass * (r[:, 0] * d.v[1:3, 1]
-                                                - r[:, 1] * d.v[1:3, 0])).sum()
-    return linear, angular
+def _ship_and_floe(friction):
+    """A floe (body 1) against the ship's hull (body 0), the ship with its added masses."""
+    sim = Simulator(Scenario().with_values({
+        'ice.friction': friction, 'ship.surge_added_mass': 0.05,
+        'ship.heave_added_mass': 0.9, 'ship.pitch_added_inertia': 0.7}))
+    sim.place_ship_for_ram(speed=3.0, gap=20.0)
+    sim.add_floe(sim.bow_x + 2.0, -1.0, 10.0, 3.0, angle=0.1)
+    d = sim.data
+    d.v[0, 1:] = (0.2, 0.01)
+    d.v[1] = (-0.5, 0.4, 0.02)
+    n = np.array([0.6, 0.8])
+    point = np.array([sim.bow_x - 1.0, -1.5])
+    d.contacts[0, :7] = (1, 0, point[0], point[1], n[0], n[1], 0.0)
+    d.n_contacts[0] = 1
+    return sim, point, n
 
 
-def _normal_relative_speed(d, p, n):
+def _momenta(d, point, bodies=(1, 2)):
+    """Linear and angular momentum (about ``point``) of two bodies, per axis mass of each."""
+    bodies = list(bodies)
+    mass = 1.0 / d.inv_mass[bodies]
+    inertia = 1.0 / d.inv_inertia[bodies]
+    momentum = mass * d.v[bodies, :2]
+    r = d.q[bodies, :2] - point
+    angular = (inertia * d.v[bodies, 2] + r[:, 0] * momentum[:, 1]
+               - r[:, 1] * momentum[:, 0]).sum()
+    return momentum.sum(axis=0), angular
+
+
+def _normal_relative_speed(d, p, n, bodies=(1, 2)):
     def at(b):
         r = p - d.q[b, :2]
         return d.v[b, :2] + d.v[b, 2] * np.array([-r[1], r[0]])
-    return float((at(1) - at(2)) @ n)
+    return float((at(bodies[0]) - at(bodies[1])) @ n)
 
 
 @pytest.mark.parametrize('friction', [0.0, 0.1, 1.0])
@@ -58,3 +80,24 @@ def test_impulse_gives_the_coefficient_of_restitution():
     resolve_contacts(sim.model, sim.data)
     v_after = _normal_relative_speed(sim.data, p, n)
     assert v_after == pytest.approx(-0.7 * v_before, rel=1e-9)
+
+
+@pytest.mark.parametrize('friction', [0.0, 0.1, 1.0])
+def test_impulse_on_a_ship_with_added_masses_conserves_momentum(friction):
+    sim, p, _ = _ship_and_floe(friction)
+    d = sim.data
+    assert 1.0 / d.inv_mass[0, 1] == pytest.approx(1.9 * sim.model.ship_mass)
+    before = _momenta(d, p, (0, 1))
+    resolve_contacts(sim.model, d)
+    after = _momenta(d, p, (0, 1))
+    np.testing.assert_allclose(after[0], before[0], rtol=1e-12, atol=1e-6)
+    assert after[1] == pytest.approx(before[1], rel=1e-12)
+
+
+def test_impulse_on_a_ship_with_added_masses_gives_the_coefficient_of_restitution():
+    sim, p, n = _ship_and_floe(0.0)
+    v_before = _normal_relative_speed(sim.data, p, n, (1, 0))
+    assert v_before < 0
+    resolve_contacts(sim.model, sim.data)
+    assert _normal_relative_speed(sim.data, p, n, (1, 0)) == pytest.approx(-0.7 * v_before,
+                                                                         rel=1e-9)

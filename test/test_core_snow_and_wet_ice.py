@@ -60,7 +60,8 @@ def test_a_floe_carries_its_snow_and_floats_at_the_plates_freeboard():
     sim = Simulator(Scenario().with_values({**SNOWY, 'ship.heave_damping_ratio': 0.0}))
     sim.place_ship_for_ram(speed=0.0, gap=500.0)
     sim.add_floe(sim.bow_x + 60.0, _top() - 0.5 * THICKNESS, 20.0, THICKNESS)
-    assert 1.0 / sim.data.inv_mass[1] == pytest.approx((916.0 * THICKNESS + 350.0 * SNOW) * 20.0)
+    floe_mass = (916.0 * THICKNESS + 350.0 * SNOW) * 20.0
+    assert 1.0 / sim.data.inv_mass[1, 0] == pytest.approx(floe_mass)
     sim.advance(2000, 0.0)
     floe = sim.floes()[0]
     assert floe.z + 0.5 * THICKNESS == pytest.approx(_top(), abs=1e-6)

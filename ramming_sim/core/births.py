@@ -62,7 +62,7 @@ def _fill_circles(circles, sides, length, thickness, spacing):
 def retire(d, b):
     """Free floe slot ``b``."""
     d.alive[b] = False
-    d.inv_mass[b] = 0.0
+    d.inv_mass[b, :] = 0.0
     d.inv_inertia[b] = 0.0
 
 
@@ -87,7 +87,7 @@ def spawn_floe(m, d, x, z, length, thickness, angle):
     d.q[b, 0], d.q[b, 1], d.q[b, 2] = x, z, angle
     d.v[b, :] = 0.0
     d.size[b, 0], d.size[b, 1] = length, thickness
-    d.inv_mass[b] = 1.0 / mass
+    d.inv_mass[b, :] = 1.0 / mass
     d.inv_inertia[b] = 12.0 / (mass * (length ** 2 + thickness ** 2))
     d.n_circles[b], d.circle_radius[b] = _fill_circles(d.circles[b], d.circle_sides[b], length,
                                                        thickness, m.floe_circle_spacing)

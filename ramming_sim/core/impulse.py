@@ -20,20 +20,31 @@ def impulse_magnitude(v_rel, restitution, inv_mass_a, inv_mass_b, inv_inertia_a,
     The 2D form of Baraff's impulse; ``ra_x_n`` is the scalar cross product
     of the lever arm of body a with the contact normal. Eq. 6 as printed
     pairs each inverse inertia with the other body's lever arm: a typo.
+    ``inv_mass_a`` and ``inv_mass_b`` are the inverse masses along n
+    (:func:`along`): the ship's differ in x and z by its added masses.
     """
     k = inv_mass_a + inv_mass_b + inv_inertia_a * ra_x_n ** 2 + inv_inertia_b * rb_x_n ** 2
     return -(1.0 + restitution) * v_rel / k
 
 
 @njit(cache=True, inline='always')
-def _apply(v, body, jx, jz, rx, rz, inv_mass, inv_inertia):
+def along(inv_mass_x, inv_mass_z, dz):
+    """Inverse mass along a unit direction whose z component is ``dz``: dx^2 / m_x + dz^2 / m_z.
+
+    Written so that a body of one mass (a floe) gets that mass exactly.
+    """
+    return inv_mass_x + (inv_mass_z - inv_mass_x) * dz * dz
+
+
+@njit(cache=True, inline='always')
+def _apply(v, body, jx, jz, rx, rz, inv_mass_x, inv_mass_z, inv_inertia):
     """Add an impulse (jx, jz) at lever arm (rx, rz) to a body (never the plate, which is fixed).
 
     Callers test for the plate: a branch here, around the use of ``v``,
     would cost the compiled code a reference count of ``v`` per impulse.
     """
-    v[body, 0] += jx * inv_mass
-    v[body, 1] += jz * inv_mass
+    v[body, 0] += jx * inv_mass_x
+    v[body, 1] += jz * inv_mass_z
     v[body, 2] += cross(rx, rz, jx, jz) * inv_inertia
 
 
@@ -50,7 +61,7 @@ def _relative_velocity(v, a, b, rax, raz, rbx, rbz):
 
 @njit(cache=True, inline='always')
 def _lever_arms(q, inv_mass, inv_inertia, contacts, k):
-    """Bodies, lever arms and the inverse mass and inertia of body b of contact ``k``.
+    """Bodies, lever arms and the inverse masses (x, z) and inertia of body b of contact ``k``.
 
     The contact rows are indexed in place throughout this module: a row
     taken out as a view would cost the compiled code a reference count.
@@ -59,8 +70,9 @@ def _lever_arms(q, inv_mass, inv_inertia, contacts, k):
     px, pz = contacts[k, 2], contacts[k, 3]
     rax, raz = px - q[a, 0], pz - q[a, 1]
     if b == PLATE:
-        return a, b, rax, raz, 0.0, 0.0, 0.0, 0.0
-    return a, b, rax, raz, px - q[b, 0], pz - q[b, 1], inv_mass[b], inv_inertia[b]
+        return a, b, rax, raz, 0.0, 0.0, 0.0, 0.0, 0.0
+    return (a, b, rax, raz, px - q[b, 0], pz - q[b, 1], inv_mass[b, 0], inv_mass[b, 1],
+            inv_inertia[b])
 
 
 @njit(cache=True, inline='always')
@@ -71,7 +83,7 @@ def _prepare(m, q, v, inv_mass, inv_inertia, contacts, n):
     by impulses, so that pushing a floe out of the hull costs the ship momentum.
     """
     for k in range(n):
-        a, b, rax, raz, rbx, rbz, _, _ = _lever_arms(q, inv_mass, inv_inertia, contacts, k)
+        a, b, rax, raz, rbx, rbz, _, _, _ = _lever_arms(q, inv_mass, inv_inertia, contacts, k)
         vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
         v_n = vx * contacts[k, 4] + vz * contacts[k, 5]
         bias = min(m.position_correction * max(contacts[k, 6] - m.penetration_slop, 0.0) / m.dt,
@@ -90,30 +102,33 @@ def _sweeps(friction, hull_friction, passes, q, v, inv_mass, inv_inertia, contac
     """
     for _ in range(passes):
         for k in range(n):
-            a, b, rax, raz, rbx, rbz, inv_mb, inv_ib = _lever_arms(q, inv_mass, inv_inertia,
-                                                                   contacts, k)
+            a, b, rax, raz, rbx, rbz, inv_mbx, inv_mbz, inv_ib = _lever_arms(
+                q, inv_mass, inv_inertia, contacts, k)
+            inv_max, inv_maz = inv_mass[a, 0], inv_mass[a, 1]
             nx, nz = contacts[k, 4], contacts[k, 5]
             vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-            j_step = impulse_magnitude(vx * nx + vz * nz - contacts[k, 9], 0.0, inv_mass[a],
-                                       inv_mb, inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
+            j_step = impulse_magnitude(vx * nx + vz * nz - contacts[k, 9], 0.0,
+                                       along(inv_max, inv_maz, nz), along(inv_mbx, inv_mbz, nz),
+                                       inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
                                        cross(rbx, rbz, nx, nz))
             j_total = max(contacts[k, 7] + j_step, 0.0)
             j = j_total - contacts[k, 7]
             contacts[k, 7] = j_total
-            _apply(v, a, j * nx, j * nz, rax, raz, inv_mass[a], inv_inertia[a])
+            _apply(v, a, j * nx, j * nz, rax, raz, inv_max, inv_maz, inv_inertia[a])
             if b >= 0:
-                _apply(v, b, -j * nx, -j * nz, rbx, rbz, inv_mb, inv_ib)
+                _apply(v, b, -j * nx, -j * nz, rbx, rbz, inv_mbx, inv_mbz, inv_ib)
             tx, tz = -nz, nx
             vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-            kt = (inv_mass[a] + inv_mb + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
+            kt = (along(inv_max, inv_maz, tz) + along(inv_mbx, inv_mbz, tz)
+                  + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
                   + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
             limit = (hull_friction if b == SHIP else friction) * contacts[k, 7]
             jt_total = min(max(contacts[k, 8] - (vx * tx + vz * tz) / kt, -limit), limit)
             jt = jt_total - contacts[k, 8]
             contacts[k, 8] = jt_total
-            _apply(v, a, jt * tx, jt * tz, rax, raz, inv_mass[a], inv_inertia[a])
+            _apply(v, a, jt * tx, jt * tz, rax, raz, inv_max, inv_maz, inv_inertia[a])
             if b >= 0:
-                _apply(v, b, -jt * tx, -jt * tz, rbx, rbz, inv_mb, inv_ib)
+                _apply(v, b, -jt * tx, -jt * tz, rbx, rbz, inv_mbx, inv_mbz, inv_ib)
 
 
 @njit(cache=True, inline='always')
@@ -176,7 +191,7 @@ def correct_positions(m, q, inv_mass, contacts, n):
             continue
         shift = m.position_correction * excess
         if b >= 1:
-            share_a = inv_mass[a] / (inv_mass[a] + inv_mass[b])
+            share_a = inv_mass[a, 0] / (inv_mass[a, 0] + inv_mass[b, 0])
             q[b, 0] -= shift * (1.0 - share_a) * contacts[k, 4]
             q[b, 1] -= shift * (1.0 - share_a) * contacts[k, 5]
             shift *= share_a

@@ -44,8 +44,8 @@ class Model(NamedTuple):
     gravity: float
     water_density: float
     # ship
-    ship_mass: float
-    ship_inertia: float
+    ship_mass: float            # kg, the hull's own (its weight)
+    ship_inertia: float         # kg m^2, the hull's own
     kappa: float
     hull: np.ndarray            # (n, 2) closed outline, body frame
     heave_damping: float        # N s/m
@@ -91,7 +91,8 @@ class Data(NamedTuple):
     time: np.ndarray        # (1,) s
     q: np.ndarray           # (B, 3) x, z, pitch angle (rad, bow-up positive)
     v: np.ndarray           # (B, 3) vx, vz, angular rate (rad/s)
-    inv_mass: np.ndarray    # (B,) 1/kg per m of breadth; 0 for empty slots
+    inv_mass: np.ndarray    # (B, 2) 1/kg per m of breadth along x and z (the ship's with
+    #                         its added masses); 0 for empty slots
     inv_inertia: np.ndarray  # (B,)
     size: np.ndarray        # (B, 2) floe length and thickness (m)
     alive: np.ndarray       # (B,) bool
@@ -127,14 +128,16 @@ def build_model(scenario):
     """The constant :class:`Model` and the :class:`HullGeometry` of a scenario."""
     ship, ice, water, sim = scenario.ship, scenario.ice, scenario.water, scenario.sim
     hull = build_hull(ship, water)
+    heave_mass = hull.mass * (1.0 + ship.heave_added_mass)
+    pitch_inertia = hull.inertia * (1.0 + ship.pitch_added_inertia)
     model = Model(
         dt=sim.dt, gravity=water.gravity, water_density=water.density,
         ship_mass=hull.mass, ship_inertia=hull.inertia, kappa=hull.kappa,
         hull=np.ascontiguousarray(hull.outline),
         heave_damping=2.0 * ship.heave_damping_ratio * math.sqrt(hull.heave_stiffness
-                                                                 * hull.mass),
+                                                                 * heave_mass),
         pitch_damping=2.0 * ship.pitch_damping_ratio * math.sqrt(
-            max(hull.pitch_stiffness, 0.0) * hull.inertia),
+            max(hull.pitch_stiffness, 0.0) * pitch_inertia),
         resistance=ship.resistance_coefficient, breadth=ship.breadth,
         entrance_length=entrance_length(ship), contact_width=ship.contact_width,
         capacity_rate=ice.capacity_rate, flank_crushing=ship.flank_crushing,
@@ -164,7 +167,7 @@ def new_data(scenario, model):
     n_columns = int(math.ceil(scenario.sim.plate_window / scenario.sim.ice_column_spacing))
     data = Data(
         time=np.zeros(1), q=np.zeros((n_bodies, 3)), v=np.zeros((n_bodies, 3)),
-        inv_mass=np.zeros(n_bodies), inv_inertia=np.zeros(n_bodies),
+        inv_mass=np.zeros((n_bodies, 2)), inv_inertia=np.zeros(n_bodies),
         size=np.zeros((n_bodies, 2)), alive=np.zeros(n_bodies, dtype=np.bool_),
         circles=np.zeros((n_bodies, MAX_CIRCLES, 2)),
         n_circles=np.zeros(n_bodies, dtype=np.int64),
@@ -176,8 +179,8 @@ def new_data(scenario, model):
         out=np.zeros(N_OUT),
         contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))
     data.alive[SHIP] = True
-    data.inv_mass[SHIP] = 1.0 / model.ship_mass
-    data.inv_inertia[SHIP] = 1.0 / model.ship_inertia
+    data.inv_mass[SHIP, 0], data.inv_mass[SHIP, 1], data.inv_inertia[SHIP] = ship_inverse_masses(
+        scenario.ship, model)
     data.plate[:] = plate_row(scenario.ice, scenario.water, 0.0)
     data.next_plate[:] = data.plate
     data.columns[:] = data.plate[PLATE_TOP] + model.snow_depth
@@ -191,3 +194,18 @@ def plate_row(ice, water, edge_x):
     return (edge_x, top, top - ice.thickness, ice.thickness, capacity,
             breaking_length(ice.thickness, ice.youngs_modulus, water.density, water.gravity),
             spread, 0.0)
+
+
+def ship_inverse_masses(ship, model):
+    """1 / (m + a_11), 1 / (m + a_33), 1 / (I + a_55): the ship with the water it moves.
+
+    The added masses are fractions of the hull's own mass and inertia
+    (``ship.surge_added_mass``, ``ship.heave_added_mass``,
+    ``ship.pitch_added_inertia``), constant (the impact's high-frequency
+    limit) and along the world axes (the ship pitches by a few degrees at
+    most; the surge-pitch coupling terms are left out). They resist
+    acceleration only: the weight is the hull's own.
+    """
+    return (1.0 / (model.ship_mass * (1.0 + ship.surge_added_mass)),
+            1.0 / (model.ship_mass * (1.0 + ship.heave_added_mass)),
+            1.0 / (model.ship_inertia * (1.0 + ship.pitch_added_inertia)))

@@ -85,8 +85,8 @@ def _impulses(m, q, v, alive, inv_mass, inv_inertia, forces, contacts, n_contact
     """Stage 3: velocities from forces (semi-implicit Euler), then contact impulses."""
     for b in range(q.shape[0]):
         if alive[b]:
-            v[b, 0] += m.dt * forces[b, 0] * inv_mass[b]
-            v[b, 1] += m.dt * forces[b, 1] * inv_mass[b]
+            v[b, 0] += m.dt * forces[b, 0] * inv_mass[b, 0]
+            v[b, 1] += m.dt * forces[b, 1] * inv_mass[b, 1]
             v[b, 2] += m.dt * forces[b, 2] * inv_inertia[b]
     if n_contacts:
         apply_impulses(m, q, v, inv_mass, inv_inertia, contacts, n_contacts, out)
