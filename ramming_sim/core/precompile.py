@@ -11,11 +11,15 @@ import time
 
 def compile_kernels():
     """Load or compile every kernel that Python calls, with the types a run passes them."""
+    import numpy as np
+
     from ..params import Scenario
+    from .samples import REC_FIELDS
     from .simulator import Simulator
     sim = Simulator(Scenario())
     sim.clear_floes()
     sim.advance(1, 0.0)
+    sim.advance_samples(1, 1, 0.0, np.empty((1, REC_FIELDS)))
 
 
 if __name__ == '__main__':

@@ -8,12 +8,36 @@ x-velocity of the centre of gravity and whether ice touches the ship.
 from dataclasses import dataclass, field
 import math
 
+import numpy as np
+
 from .hull import bow_x
 from .ledger import RamLedger
+from .model import (
+    OUT_CONTACT_X,
+    OUT_CONTACT_Z,
+    OUT_FLOE_TOUCHING,
+    OUT_FRICTION_X,
+    OUT_FRICTION_Z,
+    OUT_PLATE_TOUCHING,
+    OUT_TOUCHING,
+)
+from .samples import (
+    REC_FIELDS,
+    REC_FLOES,
+    REC_OUT,
+    REC_PITCH,
+    REC_RATE,
+    REC_TIME,
+    REC_VX,
+    REC_X,
+)
 from .simulator import Simulator
 
 #: the campaign and the logs sample the ship every 0.01 s, as the monitoring system does
 SAMPLE_PERIOD = 0.01
+#: samples per compiled call of a batched ram (1 s simulated): long enough that Python's
+#: share is small, short enough that running past the ram's end and back costs little
+BATCH = 100
 
 
 @dataclass
@@ -131,7 +155,7 @@ HISTORY_FIELDS = ('t', 'x', 'z', 'pitch', 'speed', 'contact_fx', 'contact_fz',
 RAM_START, SAMPLE = 'ram_start', 'sample'
 
 
-def ram_steps(sim, thrust, index, previous_arrival, history, frames=None):
+def ram_steps(sim, thrust, index, previous_arrival, history, frames=None, batched=False):
     """One ram from the start state to its end (see :class:`RamEnd`), step by step.
 
     A generator: it yields (:data:`RAM_START`, ``index``) once the ship is
@@ -139,7 +163,10 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None):
     holding that state (a bag writer takes it then: the core calls no writer),
     and returns the ram's
     :class:`RamResult` (:func:`finish` gives it). ``frames``, if a list,
-    receives a :class:`Frame` every ``FRAME_PERIOD``.
+    receives a :class:`Frame` every ``FRAME_PERIOD``. ``batched``: no
+    SAMPLE is yielded and no frame taken; the samples are run
+    :data:`BATCH` at a time in compiled code (:func:`_batched_samples`), with
+    the same rams, history and final state.
     """
     sim.clear_floes()
     sim.place_ship_for_ram()
@@ -149,31 +176,89 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None):
     start = sim.time
     end = RamEnd.for_scenario(sim.scenario.sim, start)
     ledger = RamLedger(start)
-    if frames is not None:
-        frames.append(frame(sim, start))
-    n = 0
-    while True:
-        breaks = sim.advance(steps, thrust)
-        n += 1
-        pose, vel, sample = sim.ship_pose, sim.ship_velocity, sim.sample
-        stem = bow_x(pose, sim.hull.stem_waterline)
-        ledger.update(sim.time, stem, pose[2], vel[0], sample.plate_touching,
-                      sample.floe_touching, [b.time for b in breaks])
-        yield SAMPLE, index
-        if frames is not None and n % per_frame == 0:
+    stem_point = sim.hull.stem_waterline
+
+    def account(time, pose, vel, loads, floes, failure_times):
+        """Take one sample into the ledger, the history and the ram's end; True once ended."""
+        contact_x, contact_z, friction_x, friction_z, touching, plate_touching, \
+            floe_touching = loads
+        ledger.update(time, bow_x(pose, stem_point), pose[2], vel[0], plate_touching,
+                      floe_touching, failure_times)
+        history.append((time, pose[0], pose[1], pose[2], math.hypot(vel[0], vel[1]),
+                        contact_x, contact_z, friction_x, friction_z, floes))
+        return end.update(time, vel[0], touching)
+
+    if batched:
+        _batched_samples(sim, thrust, steps, account)
+    else:
+        if frames is not None:
             frames.append(frame(sim, start))
-        history.append((sim.time, pose[0], pose[1], pose[2],
-                        math.hypot(vel[0], vel[1]), sample.contact[0], sample.contact[1],
-                        sample.friction[0], sample.friction[1], sim.floe_count))
-        if end.update(sim.time, vel[0], sample.touching):
-            break
+        n = 0
+        while True:
+            breaks = sim.advance(steps, thrust)
+            n += 1
+            ended = account(sim.time, sim.ship_pose, sim.ship_velocity, _loads(sim.sample),
+                            sim.floe_count, [b.time for b in breaks])
+            yield SAMPLE, index
+            if frames is not None and n % per_frame == 0:
+                frames.append(frame(sim, start))
+            if ended:
+                break
     arrival = ledger.arrival
     penetration = None if previous_arrival is None else arrival - previous_arrival
     return RamResult(index=index, arrival_point=arrival, penetration=penetration,
                      max_pitch_deg=math.degrees(ledger.max_pitch),
                      floes_broken=ledger.floes_broken, duration=sim.time - start,
                      timed_out=end.timed_out, impact_speed=ledger.impact_speed,
-                     events=ledger.close(sim.time, stem))
+                     events=ledger.close(sim.time, bow_x(sim.ship_pose, stem_point)))
+
+
+def _loads(sample):
+    """What the ram protocol takes of a :class:`~ramming_sim.core.simulator.Sample`."""
+    return (sample.contact[0], sample.contact[1], sample.friction[0], sample.friction[1],
+            sample.touching, sample.plate_touching, sample.floe_touching)
+
+
+def _recorded_loads(row):
+    """The same from a row of :func:`~ramming_sim.core.samples.run_samples`."""
+    return (row[REC_OUT + OUT_CONTACT_X], row[REC_OUT + OUT_CONTACT_Z],
+            row[REC_OUT + OUT_FRICTION_X], row[REC_OUT + OUT_FRICTION_Z],
+            row[REC_OUT + OUT_TOUCHING] > 0.0, row[REC_OUT + OUT_PLATE_TOUCHING] > 0.0,
+            row[REC_OUT + OUT_FLOE_TOUCHING] > 0.0)
+
+
+def _batched_samples(sim, thrust, steps, account):
+    """Samples :data:`BATCH` at a time, each given to ``account`` until it says the ram ended.
+
+    A batch runs past the ram's end; the state is then put back to the
+    batch's start and the batch run again up to the end, so the simulator
+    ends where sampling one by one ends. A batch that stops early (a break in
+    ice that varies, a full event buffer, an instability) is run again one
+    sample at a time, as :meth:`~ramming_sim.core.simulator.Simulator.advance`
+    handles those.
+    """
+    record = np.empty((BATCH, REC_FIELDS))
+    while True:
+        saved = sim.snapshot()
+        recorded, breaks = sim.advance_samples(BATCH, steps, thrust, record)
+        if recorded < BATCH:
+            sim.restore(saved)
+            for _ in range(BATCH):
+                breaks = sim.advance(steps, thrust)
+                if account(sim.time, sim.ship_pose, sim.ship_velocity, _loads(sim.sample),
+                           sim.floe_count, [b.time for b in breaks]):
+                    return
+            continue
+        times = record[:, REC_TIME]
+        sample_of_break = np.searchsorted(times, [b.time for b in breaks]).tolist()
+        for k, row in enumerate(record.tolist()):
+            failure_times = [b.time for b, at in zip(breaks, sample_of_break) if at == k]
+            if account(row[REC_TIME], row[REC_X:REC_PITCH + 1], row[REC_VX:REC_RATE + 1],
+                       _recorded_loads(row), int(row[REC_FLOES]), failure_times):
+                if k + 1 < BATCH:
+                    sim.restore(saved)
+                    sim.advance_samples(k + 1, steps, thrust, record)
+                return
 
 
 def finish(steps, sink=None):
@@ -195,17 +280,18 @@ def run_ram(sim, thrust, index, previous_arrival, history, frames=None):
     return finish(ram_steps(sim, thrust, index, previous_arrival, history, frames))
 
 
-def campaign_steps(sim, thrust, rams, keep_frames=False):
+def campaign_steps(sim, thrust, rams, keep_frames=False, batched=False):
     """``rams`` consecutive rams at constant ``thrust`` (N per m of breadth), step by step.
 
     A generator of what each ram's :func:`ram_steps` yields; it returns the
-    :class:`Campaign`.
+    :class:`Campaign`. ``batched`` (no frames) as in :func:`ram_steps`.
     """
     campaign = Campaign()
     previous = None
     for index in range(1, rams + 1):
         frames = [] if keep_frames else None
-        result = yield from ram_steps(sim, thrust, index, previous, campaign.history, frames)
+        result = yield from ram_steps(sim, thrust, index, previous, campaign.history, frames,
+                                      batched)
         campaign.rams.append(result)
         if keep_frames:
             campaign.frames.append(frames)
@@ -218,8 +304,11 @@ def run_campaign(scenario, thrust, rams, keep_frames=False, profile=None):
 
     ``profile``: the ice's thickness along the track
     (:class:`~ramming_sim.core.profile.ThicknessProfile`), else the scenario's.
+    Nothing takes the state between samples, so they run batched unless
+    frames are kept.
     """
-    return finish(campaign_steps(Simulator(scenario, profile), thrust, rams, keep_frames))
+    return finish(campaign_steps(Simulator(scenario, profile), thrust, rams, keep_frames,
+                                 batched=not keep_frames))
 
 
 def _rounded(value):

@@ -40,6 +40,7 @@ from .model import (
     plate_row,
 )
 from .profile import ThicknessVariation, varied_thickness
+from .samples import REC_FLOES, REC_OUT, run_samples
 from .step import UNSTABLE, run_steps
 
 #: the output columns (x, z, moment) of the contact and the friction load
@@ -110,7 +111,7 @@ class Simulator:
         self._vary(scenario.ice)
         self.data = new_data(scenario, self.model)
         self._lay_plate()
-        self._run_steps = None
+        self._run_steps = self._run_samples = None
         self._mean = np.zeros(N_OUT)
         self.sample = self._make_sample(np.zeros(N_OUT), 0.0)
         self.place_ship_for_ram()
@@ -227,6 +228,39 @@ class Simulator:
         mean = self._mean if total is None else total / max(taken, 1)
         self.sample = self._make_sample(mean, thrust)
         return events
+
+    def advance_samples(self, n_samples, steps, thrust, record):
+        """Up to ``n_samples`` samples of ``steps`` steps in one call, each a row of ``record``.
+
+        :func:`~ramming_sim.core.samples.run_samples`: the same states as
+        ``n_samples`` calls of :meth:`advance`. Returns (samples recorded,
+        break events). Fewer than asked means a sample was cut short (a break
+        in ice that varies, a full event buffer, an instability) and the state
+        is within it: the caller restores its :meth:`snapshot` and goes on
+        with :meth:`advance`. Events are drained and the ice beyond the next
+        crack laid as :meth:`advance` does; ``sample`` is the last recorded.
+        """
+        thrust = float(thrust)
+        args = (self.model, self.data, thrust, int(steps), int(n_samples), self._mean, record)
+        if self._run_samples is None:
+            self._run_samples = entry_point(run_samples, args)
+        recorded = self._run_samples(*args)
+        events = []
+        if self.data.n_events[0]:
+            events = self._drain_events()
+            self._lay_next_plate()
+        if recorded:
+            self.sample = self._make_sample(record[recorded - 1, REC_OUT:REC_FLOES], thrust)
+        return recorded, events
+
+    def snapshot(self):
+        """A copy of the whole state, for :meth:`restore`."""
+        return tuple(array.copy() for array in self.data)
+
+    def restore(self, saved):
+        """Back to the state of a :meth:`snapshot` (the arrays keep their identity)."""
+        for array, copy in zip(self.data, saved):
+            array[...] = copy
 
     def _drain_events(self):
         d = self.data
