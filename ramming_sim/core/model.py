@@ -128,8 +128,7 @@ def build_model(scenario):
     """The constant :class:`Model` and the :class:`HullGeometry` of a scenario."""
     ship, ice, water, sim = scenario.ship, scenario.ice, scenario.water, scenario.sim
     hull = build_hull(ship, water)
-    heave_mass = hull.mass * (1.0 + ship.heave_added_mass)
-    pitch_inertia = hull.inertia * (1.0 + ship.pitch_added_inertia)
+    _, heave_mass, pitch_inertia = effective_masses(ship, hull.mass, hull.inertia)
     model = Model(
         dt=sim.dt, gravity=water.gravity, water_density=water.density,
         ship_mass=hull.mass, ship_inertia=hull.inertia, kappa=hull.kappa,
@@ -179,8 +178,10 @@ def new_data(scenario, model):
         out=np.zeros(N_OUT),
         contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))
     data.alive[SHIP] = True
-    data.inv_mass[SHIP, 0], data.inv_mass[SHIP, 1], data.inv_inertia[SHIP] = ship_inverse_masses(
-        scenario.ship, model)
+    surge_mass, heave_mass, pitch_inertia = effective_masses(scenario.ship, model.ship_mass,
+                                                             model.ship_inertia)
+    data.inv_mass[SHIP] = 1.0 / surge_mass, 1.0 / heave_mass
+    data.inv_inertia[SHIP] = 1.0 / pitch_inertia
     data.plate[:] = plate_row(scenario.ice, scenario.water, 0.0)
     data.next_plate[:] = data.plate
     data.columns[:] = data.plate[PLATE_TOP] + model.snow_depth
@@ -196,16 +197,16 @@ def plate_row(ice, water, edge_x):
             spread, 0.0)
 
 
-def ship_inverse_masses(ship, model):
-    """1 / (m + a_11), 1 / (m + a_33), 1 / (I + a_55): the ship with the water it moves.
+def effective_masses(ship, mass, inertia):
+    """m + a_11, m + a_33, I + a_55: the ship's ``mass`` and ``inertia`` with the water it moves.
 
     The added masses are fractions of the hull's own mass and inertia
     (``ship.surge_added_mass``, ``ship.heave_added_mass``,
     ``ship.pitch_added_inertia``), constant (the impact's high-frequency
     limit) and along the world axes (the ship pitches by a few degrees at
     most; the surge-pitch coupling terms are left out). They resist
-    acceleration only: the weight is the hull's own.
+    acceleration only: the weight is the hull's own. The integration and the
+    impulses use their inverses, the damping ratios are of them.
     """
-    return (1.0 / (model.ship_mass * (1.0 + ship.surge_added_mass)),
-            1.0 / (model.ship_mass * (1.0 + ship.heave_added_mass)),
-            1.0 / (model.ship_inertia * (1.0 + ship.pitch_added_inertia)))
+    return (mass * (1.0 + ship.surge_added_mass), mass * (1.0 + ship.heave_added_mass),
+            inertia * (1.0 + ship.pitch_added_inertia))

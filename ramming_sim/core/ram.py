@@ -195,10 +195,8 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None, batche
             frames.append(frame(sim, start))
         n = 0
         while True:
-            breaks = sim.advance(steps, thrust)
+            ended = _one_sample(sim, thrust, steps, account)
             n += 1
-            ended = account(sim.time, sim.ship_pose, sim.ship_velocity, _loads(sim.sample),
-                            sim.floe_count, [b.time for b in breaks])
             yield SAMPLE, index
             if frames is not None and n % per_frame == 0:
                 frames.append(frame(sim, start))
@@ -213,14 +211,19 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None, batche
                      events=ledger.close(sim.time, bow_x(sim.ship_pose, stem_point)))
 
 
-def _loads(sample):
-    """What the ram protocol takes of a :class:`~ramming_sim.core.simulator.Sample`."""
-    return (sample.contact[0], sample.contact[1], sample.friction[0], sample.friction[1],
-            sample.touching, sample.plate_touching, sample.floe_touching)
+def _one_sample(sim, thrust, steps, account):
+    """One :meth:`~ramming_sim.core.simulator.Simulator.advance` call given to ``account``."""
+    breaks = sim.advance(steps, thrust)
+    sample = sim.sample
+    loads = (sample.contact[0], sample.contact[1], sample.friction[0], sample.friction[1],
+             sample.touching, sample.plate_touching, sample.floe_touching)
+    return account(sim.time, sim.ship_pose, sim.ship_velocity, loads, sim.floe_count,
+                   [b.time for b in breaks])
 
 
 def _recorded_loads(row):
-    """The same from a row of :func:`~ramming_sim.core.samples.run_samples`."""
+    """The loads :func:`_one_sample` takes of a Sample, from a row of
+    :func:`~ramming_sim.core.samples.run_samples`."""
     return (row[REC_OUT + OUT_CONTACT_X], row[REC_OUT + OUT_CONTACT_Z],
             row[REC_OUT + OUT_FRICTION_X], row[REC_OUT + OUT_FRICTION_Z],
             row[REC_OUT + OUT_TOUCHING] > 0.0, row[REC_OUT + OUT_PLATE_TOUCHING] > 0.0,
@@ -244,9 +247,7 @@ def _batched_samples(sim, thrust, steps, account):
         if recorded < BATCH:
             sim.restore(saved)
             for _ in range(BATCH):
-                breaks = sim.advance(steps, thrust)
-                if account(sim.time, sim.ship_pose, sim.ship_velocity, _loads(sim.sample),
-                           sim.floe_count, [b.time for b in breaks]):
+                if _one_sample(sim, thrust, steps, account):
                     return
             continue
         times = record[:, REC_TIME]

@@ -218,9 +218,7 @@ class Simulator:
                 total = self._mean * steps if total is None else total + self._mean * steps
             taken += steps
             left -= steps
-            if self.data.n_events[0]:
-                events += self._drain_events()
-                self._lay_next_plate()
+            events += self._take_events()
             if reason == UNSTABLE:
                 raise NumericalInstabilityError(
                     f'numerical instability at t = {self.time:.4f} s: ship state '
@@ -245,10 +243,7 @@ class Simulator:
         if self._run_samples is None:
             self._run_samples = entry_point(run_samples, args)
         recorded = self._run_samples(*args)
-        events = []
-        if self.data.n_events[0]:
-            events = self._drain_events()
-            self._lay_next_plate()
+        events = self._take_events()
         if recorded:
             self.sample = self._make_sample(record[recorded - 1, REC_OUT:REC_FLOES], thrust)
         return recorded, events
@@ -261,6 +256,14 @@ class Simulator:
         """Back to the state of a :meth:`snapshot` (the arrays keep their identity)."""
         for array, copy in zip(self.data, saved):
             array[...] = copy
+
+    def _take_events(self):
+        """The breaks of the last compiled call; after any, the ice beyond the next crack."""
+        if not self.data.n_events[0]:
+            return []
+        events = self._drain_events()
+        self._lay_next_plate()
+        return events
 
     def _drain_events(self):
         d = self.data
