@@ -36,6 +36,8 @@ SPAN = 5.0                  # s simulated both ships run, and both bags must hol
 #: s simulated by which each bag's odom has begun: the sims start at 0 once every endpoint
 #: is matched, so a bag may miss only what DDS delivered before it matched
 FIRST_ODOM = 0.5
+#: s wall between every subscription showing in the graph and the ships' release
+MATCH_SETTLE = 3.0
 SHIPS = {'/ship_a': {'start_gap': 500.0, 'thickness': 2.0, 'ahead': 1.6e6},
          '/ship_b': {'start_gap': 300.0, 'thickness': 3.5, 'ahead': 1.0e6}}
 #: x of the CG in odom at the start (the bow start_gap before the ice edge); they move < 20 m
@@ -94,7 +96,10 @@ def test_two_namespaced_ships_on_one_domain_keep_to_their_own_bags_at_full_rate(
             processes.update(_start_ship(ns, ship, tmp_path / ns[1:], ros_env, tmp_path))
         logs = lambda: '\n'.join(log.read_text() for _, log in processes.values())  # noqa
         assert probe.spin_until(lambda: all(_ready(probe, ns) for ns in SHIPS), 120.0), logs()
-        probe.spin_for(1.0)     # graph to matched endpoints: nothing to observe (as the demo)
+        # graph to matched endpoints: nothing to observe. 1 s (the demo's settle) once left
+        # ship_b's recorder matched 1 s of wall time after the release, its bag's odom from
+        # 4.08 s simulated, in a fresh-clone run beside the other worker's kernel compiles
+        probe.spin_for(MATCH_SETTLE)
         for ns in SHIPS:
             assert probe.set_parameter(f'{ns[1:]}/{SIM_NODE}', 'sim.real_time_factor',
                                        RUN_FACTOR).successful
