@@ -51,6 +51,7 @@ def _restore(d, saved):
     d.v[:] = saved.v
     d.plate[:] = saved.plate
     d.columns[:] = saved.columns
+    d.channel[:] = saved.channel
     d.out[:] = saved.out
 
 
@@ -63,7 +64,7 @@ def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, forces, corner
         if prefix >= 1:
             _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners)
         if prefix >= 2:
-            _contacts(m, d.q, d.v, d.plate, d.columns, d.out, world_hull, forces)
+            _contacts(m, d.q, d.v, d.plate, d.columns, d.channel, d.out, world_hull, forces)
             d.n_contacts[0] = 0
             if d.alive[1:].any():
                 detect_floe_contacts(m, d, world_hull, contact_buffers)

@@ -2,9 +2,12 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from ramming_sim.core import Simulator
+from ramming_sim.core.births import break_plate
+from ramming_sim.core.model import PLATE_BREAKING
 from ramming_sim.params import Scenario
 
 
@@ -122,3 +125,50 @@ def test_flanks_carry_nothing_while_the_hull_backs_out():
                                           'ship.flank_crushing': 1.0})
     sim.advance(1, 0.0)
     assert sim.sample.contact[0] == 0.0 and sim.sample.friction[0] == 0.0
+
+
+FLANKS = {'ship.contact_width': 1.0, 'ship.flank_crushing': 1.0,
+          'ice.flexural_strength': 1e7}    # a plate that holds
+
+
+def test_the_flanks_leave_a_channel_as_wide_as_the_waterline_they_crushed():
+    """Each crossed column keeps the breadth b(d - x) of the bow's waterline over it."""
+    breadth, entrance = 28.0, 28.0 / math.tan(math.radians(30.0))
+    depth = 2.0
+    sim = _stem_in_corner(depth, **FLANKS)
+    sim.advance(1, 0.0)
+    spacing = sim.model.column_spacing
+    crossed = int(depth / spacing)
+    behind = depth - (np.arange(crossed) + 0.5) * spacing
+    expected = breadth * (2 * behind / entrance - (behind / entrance) ** 2)
+    np.testing.assert_allclose(sim.data.channel[:crossed], expected, rtol=0.02)
+    assert (sim.data.channel[crossed + 1:] == 0.0).all()
+
+
+def test_flanks_within_the_channel_crush_nothing_the_stem_crushes_on():
+    """A bow inside a channel already crushed carries only the stem's load (Eq. 3).
+
+    Ice that the flanks crushed is gone, as the seat's is: the horizontal load
+    falls from sigma_c A_x to tan(theta) times the vertical, and the vertical
+    load (the waterline's planform) is unchanged.
+    """
+    tan_t = math.tan(math.radians(19.0))
+    fresh = _stem_in_corner(1.0, **FLANKS)
+    fresh.advance(1, 0.0)
+    cut = _stem_in_corner(1.0, **FLANKS)
+    cut.data.channel[:] = 28.0
+    cut.advance(1, 0.0)
+    assert -cut.sample.contact[0] == pytest.approx(tan_t * cut.sample.contact[1], rel=1e-9)
+    assert cut.sample.contact[1] == pytest.approx(fresh.sample.contact[1], rel=1e-9)
+    assert -fresh.sample.contact[0] > 1.5 * -cut.sample.contact[0]
+    assert abs(cut.sample.friction[0]) < abs(fresh.sample.friction[0])
+
+
+def test_a_crack_keeps_the_channel_beyond_it_and_the_new_ice_has_none():
+    sim = _stem_in_corner(1.0, **FLANKS)
+    spacing, n = sim.model.column_spacing, sim.data.channel.shape[0]
+    sim.data.channel[:] = np.arange(n, dtype=float)
+    shift = int(round(sim.data.plate[PLATE_BREAKING] / spacing))
+    break_plate(sim.model, sim.data)
+    np.testing.assert_array_equal(sim.data.channel[:n - shift], np.arange(shift, n))
+    assert (sim.data.channel[n - shift:] == 0.0).all()

@@ -102,9 +102,10 @@ def break_plate(m, d):
     """The plate within the breaking length becomes a floe; a new vertical edge (Eq. 5).
 
     The new plate is of the ice not yet reached (``next_plate``); crushing
-    beyond the crack, if any, is kept. The break is recorded in ``events``.
+    beyond the crack, if any, is kept (the seat's columns and the flanks' channel). The
+    break is recorded in ``events``.
     """
-    plate, columns = d.plate, d.columns
+    plate, columns, channel = d.plate, d.columns, d.channel
     edge, top, bottom = plate[PLATE_EDGE], plate[PLATE_TOP], plate[PLATE_BOTTOM]
     length = plate[PLATE_BREAKING]
     floe = spawn_floe(m, d, edge + 0.5 * length, 0.5 * (top + bottom), length, top - bottom,
@@ -123,8 +124,10 @@ def break_plate(m, d):
     for i in range(n):
         if i + shift < n:
             columns[i] = min(columns[i + shift] + (new_top - top), surface)
+            channel[i] = channel[i + shift]
         else:
             columns[i] = surface
+            channel[i] = 0.0
 
 
 @njit(cache=True)

@@ -86,15 +86,18 @@ def front_at_height(world_hull, z):
 
 
 @njit(cache=True, inline='always')
-def _add_flank_load(m, out, u, width, rx, z_hull, z_ship, z_top, z_bottom, vx, vz):
+def _add_flank_load(m, out, channel, col, u, width, rx, z_hull, z_ship, z_top, z_bottom, vx,
+                    vz):
     """Add the flanks' load of one station (:mod:`~ramming_sim.core.flank`); its bottom breadth.
 
     Per metre of breadth into the ship's outputs; the vertical part also
-    into the plate's load (Newton's third law).
+    into the plate's load (Newton's third law). Where the sides crush, the
+    column's channel widens to the station's breadth.
     """
-    fx, fz, gx, gz, z_centre, bottom, area = flank_load(m, u, width, z_hull, z_top,
-                                                        z_bottom, vx, vz)
+    fx, fz, gx, gz, z_centre, bottom, area = flank_load(m, u, width, channel[col], z_hull,
+                                                        z_top, z_bottom, vx, vz)
     if area > 0.0:
+        channel[col] = width
         per = 1.0 / m.breadth
         add_ship_load(out, rx, z_centre - z_ship, fx * per, fz * per, gx * per, gz * per)
         out[OUT_PLATE_VERTICAL] += (fz + gz) * per
@@ -103,7 +106,7 @@ def _add_flank_load(m, out, u, width, rx, z_hull, z_ship, z_top, z_bottom, vx, v
 
 
 @njit(cache=True, inline='always')
-def crush_plate(m, q, v, plate, columns, world_hull, out):
+def crush_plate(m, q, v, plate, columns, channel, world_hull, out):
     """Crushing force of the plate ice on the ship (Eqs. 1-3), and ice consumption.
 
     For each column under the hull's lower boundary: where the hull has gone
@@ -183,8 +186,8 @@ def crush_plate(m, q, v, plate, columns, world_hull, out):
             width = m.breadth
         bottom = width
         if m.flank_crushing > 0.0 and m.contact_width > 0.0:
-            bottom = _add_flank_load(m, out, front - x, width, rx, z_hull, q[SHIP, 1],
-                                     plate[PLATE_TOP], zbot, vx, vz)
+            bottom = _add_flank_load(m, out, channel, col, front - x, width, rx, z_hull,
+                                     q[SHIP, 1], plate[PLATE_TOP], zbot, vx, vz)
         v_n = vx * nx + vz * nz
         if v_n < 0.0:
             continue

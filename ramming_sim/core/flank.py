@@ -24,6 +24,10 @@ surface in contact (divergence theorem, docs/model.md, "Flank crushing"):
 The sides press while the hull moves into the ice beside it: v . n > 0 for
 the outward side normal n = (sin(alpha) cos(psi), -sin(psi)) in the
 vertical plane (forward and down); crushing is plastic and never pulls.
+They crush only ice that is there: each column keeps the breadth of the
+channel the flanks have cut over it (``Data.channel``), and sides within it
+carry nothing, as the crushed seat keeps the stem's cut (a second ram runs
+in its first ram's channel until its waterlines grow wider).
 """
 
 import math
@@ -34,19 +38,22 @@ from .ice import waterline_slope
 
 
 @njit(cache=True, inline='always')
-def flank_load(m, u, breadth, z_hull, z_top, z_bottom, vx, vz):
+def flank_load(m, u, breadth, cut, z_hull, z_top, z_bottom, vx, vz):
     """Forces of one station's flanks on the ship, whole ship (N), and its bottom breadth.
 
     ``u``: station behind the front at the ice top (m); ``breadth``: the
-    waterline breadth there; ``z_hull``: the centreline bottom; ``z_top`` and
-    ``z_bottom``: the ice; (vx, vz) the hull's velocity there. Returns
-    (fx, fz, gx, gz, z_centre, bottom breadth, contact area): crushing and
-    friction force, the height where they act, the breadth of the flat bottom
-    and the sides' area in contact (m^2). Sides that do not press carry
-    nothing, and the whole section counts as bottom (the waterline reading).
+    waterline breadth there; ``cut``: the breadth of the channel the flanks
+    have already crushed there (0 in intact ice); ``z_hull``: the centreline
+    bottom; ``z_top`` and ``z_bottom``: the ice; (vx, vz) the hull's velocity
+    there. Returns (fx, fz, gx, gz, z_centre, bottom breadth, contact area):
+    crushing and friction force, the height where they act, the breadth of
+    the flat bottom and the sides' area in contact (m^2). Sides that do not
+    press, or lie within the channel (the ice there is gone, as the seat's
+    is), carry nothing, and the whole section counts as bottom (the
+    waterline reading).
     """
     wet = z_top - max(z_hull, z_bottom)
-    if wet <= 0.0 or breadth <= 0.0:
+    if wet <= 0.0 or breadth <= cut:
         return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
     slope = waterline_slope(u, m.breadth, m.entrance_length)
     half = 0.5 * slope

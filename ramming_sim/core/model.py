@@ -107,6 +107,8 @@ class Data(NamedTuple):
     next_plate: np.ndarray  # (8,) the same for ice not yet reached (after the next crack)
     columns: np.ndarray     # (N,) top z of each column ahead of the edge: of its snow, or of
     #                         its ice where the snow is gone (a crushed seat)
+    channel: np.ndarray     # (N,) breadth (m) at the ice top of the channel the bow's flanks
+    #                         have crushed over each column: 0 where they have not been
     events: np.ndarray      # (E, 7) breaks: time, load (N), capacity (N), crack x, floe length,
     #                         floe id, contact width (m)
     n_events: np.ndarray    # (1,) int
@@ -173,7 +175,7 @@ def new_data(scenario, model):
         circle_sides=np.zeros((n_bodies, 4), dtype=np.int64), circle_radius=np.zeros(n_bodies),
         floe_id=np.zeros(n_bodies, dtype=np.int64), next_id=np.ones(1, dtype=np.int64),
         plate=np.zeros(PLATE_FIELDS), next_plate=np.zeros(PLATE_FIELDS),
-        columns=np.zeros(n_columns),
+        columns=np.zeros(n_columns), channel=np.zeros(n_columns),
         events=np.zeros((MAX_EVENTS, 7)), n_events=np.zeros(1, dtype=np.int64),
         out=np.zeros(N_OUT),
         contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))

@@ -146,6 +146,7 @@ class Simulator:
         edge = float(d.plate[PLATE_EDGE])
         d.plate[:] = plate_row(self._ice_at(edge), self.scenario.water, edge)
         d.columns[:] = d.plate[PLATE_TOP] + self.model.snow_depth
+        d.channel[:] = 0.0
         self._lay_next_plate()
 
     def _lay_next_plate(self):

@@ -72,10 +72,10 @@ def _forces(m, q, v, alive, size, thrust, world_hull, forces, corners):
 
 
 @njit(cache=True, inline='always')
-def _contacts(m, q, v, plate, columns, out, world_hull, forces):
+def _contacts(m, q, v, plate, columns, channel, out, world_hull, forces):
     """Stage 2: plate crushing, a force on the ship (the floe contacts follow it)."""
     out[:] = 0.0
-    crush_plate(m, q, v, plate, columns, world_hull, out)
+    crush_plate(m, q, v, plate, columns, channel, world_hull, out)
     for k in range(3):
         forces[SHIP, k] += out[k] + out[3 + k]
 
@@ -171,7 +171,7 @@ def run_steps(m, d, thrust, n_steps, mean):
     mean[:] = 0.0
     for k in range(n_steps):
         _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners)
-        _contacts(m, d.q, d.v, d.plate, d.columns, d.out, world_hull, forces)
+        _contacts(m, d.q, d.v, d.plate, d.columns, d.channel, d.out, world_hull, forces)
         d.n_contacts[0] = 0
         if d.alive[1:].any():
             detect_floe_contacts(m, d, world_hull, buffers)
