@@ -200,6 +200,9 @@ def test_sim_and_autopilot_killed_while_ramming(probe, ros_env, tmp_path):
         void = _commands_after(probe, held_since + DELIVERY)
         assert void == [], f'{len(void)} thrust_cmd into the void'
         lag = held_since - last_odom_wall - COMMAND_TIMEOUT
+        # the recorder says so while the silence lasts, not only once odom returns
+        assert probe.spin_until(lambda: '/odom silent for' in logs['recorder'].read_text(),
+                                10.0), logs['recorder'].read_text()
         # a new sim, its time from 0: the autopilot stops it and exits; the recorder records
         restarted_wall = time.monotonic()
         processes['sim2'] = start_node('sim', sim_args + ['-p', 'sim.real_time_factor:=1.0'],

@@ -21,7 +21,8 @@ simulated time: the header stamp for stamped types (``/clock`` its own
 time); for the others, the simulated time when they were published
 (:mod:`ramming_sim.logs.publication_time`: the sim's ``odom`` is always
 subscribed as the time base, recorded or not). The recorder outlives a
-killed sim: one warning line tells the gap in odom, and a new sim's stamps
+killed sim: one warning line says so once odom has been silent 3 s of wall
+time, one tells the gap in odom when it returns, and a new sim's stamps
 are logged after the old one's (:mod:`ramming_sim.logs.sim_epochs`). The
 scenario record (every parameter, hull geometry) comes from the parameter
 service of the node publishing ``odom``. SIGINT and SIGTERM finalise the bag (exit 0); a bad

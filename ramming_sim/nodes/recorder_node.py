@@ -70,6 +70,7 @@ def record(node, stop):
             if time.monotonic() >= next_graph:
                 recorder.poll_graph()
                 recorder.poll_scenario()
+                recorder.watch_time_base(time.monotonic())
                 recorder.release_held()
                 next_graph = time.monotonic() + GRAPH_PERIOD
         drain(executor, recorder, time.time_ns())

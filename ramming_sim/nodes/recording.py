@@ -32,6 +32,9 @@ SCENARIO_TIMEOUT = 60.0     # s wall from the first odom publisher to its answer
 #: scenario record to it), so an unanswered request is sent again after this long
 SCENARIO_RETRY = 2.0
 TIME_BASE = '/odom'
+#: s wall: the time base (odom), heard before, silent this long is said once, while it
+#: lasts (the gap itself is told when odom returns: :mod:`ramming_sim.logs.sim_epochs`)
+SILENCE = 3.0
 #: rmw's placeholders for the node of an endpoint whose node is not yet discovered
 #: (rmw_dds_common's graph cache)
 UNKNOWN_NODE = ('_NODE_NAME_UNKNOWN_', '_NODE_NAMESPACE_UNKNOWN_')
@@ -86,6 +89,7 @@ class Recording:
         self.epochs = SimEpochs()
         self.recorded = set(topics)
         self.cut_ns = None              # wall ns: messages published later are not written
+        self._silence_told = False      # the time base's current silence has been said
         for topic in topics:
             if topic in self.known:
                 self._subscribe(topic, *self.known[topic])
@@ -142,6 +146,23 @@ class Recording:
         """Write unstamped messages held too long (or, when ``final``, all of them)."""
         self._write_released(self.times.flush() if final
                              else self.times.expire(time.monotonic_ns()))
+
+    def watch_time_base(self, now):
+        """Say once when the time base, heard before, has been silent ``SILENCE`` s (wall).
+
+        A sim that dies, hangs, is paused or loses its network would otherwise
+        leave the recorder without a word until odom returns, or for good.
+        ``now``: time.monotonic().
+        """
+        last = self.last_taken.get(self.time_base)
+        if last is None or now - last < SILENCE:
+            self._silence_told = False
+            return
+        if not self._silence_told:
+            self._silence_told = True
+            self.node.get_logger().warning(
+                f'{self.time_base} silent for {now - last:.1f} s of wall time: the sim is '
+                'stopped, paused or out of reach; recording goes on')
 
     def poll_graph(self):
         """Subscribe to wanted topics of unknown type once a publisher shows their type."""
