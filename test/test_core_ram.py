@@ -85,6 +85,32 @@ def test_a_ship_pinned_by_its_thrust_ends_its_ram_after_the_stuck_duration():
     assert not never.update(99.0, 0.0, True)
 
 
+def test_no_ram_ends_before_its_earliest_end():
+    """RamEnd.earliest_end, asked at any sample, is never after the end that comes.
+
+    Random walks of the x-velocity about the thresholds (astern, standing
+    still, ahead) and of the contact, 0.01 s samples; the bound is the batch
+    length of a batched ram, so a later end only costs a shorter batch, an
+    earlier one would run a batch past the ram's end.
+    """
+    rng = np.random.default_rng(7)
+    ends = 0
+    for _ in range(300):
+        end = RamEnd(speed=0.05, duration=1.0, time_limit=float(rng.uniform(2.0, 30.0)),
+                     stuck_duration=float(rng.choice([0.0, 2.0, 10.0])))
+        vx, bounds = float(rng.uniform(-0.2, 0.2)), []
+        for k in range(4000):
+            time = round(0.01 * k, 10)
+            vx += float(rng.normal(0.0, 0.02))
+            bounds.append(end.earliest_end(time))
+            if end.update(time, vx, bool(rng.random() < 0.9)):
+                assert all(bound <= time + 1e-9 for bound in bounds)
+                assert max(bounds) > time - 0.011    # and tight: the end is one of them
+                ends += 1
+                break
+    assert ends == 300
+
+
 @pytest.mark.slow
 def test_average_penetration_falls_as_the_ice_thickens():
     """The paper's trend, as a trend: neighbouring cases differ by about a floe, and which

@@ -1,8 +1,9 @@
 """Batched rams (samples run 100 at a time in compiled code) are the rams sampled one by one.
 
 The same results, history and final state, bit for bit: floes broken within a
-batch, a ram that ends inside a batch (run past and back), ice that varies so
-that every break sends the batch back to one sample at a time.
+batch, rams that end where a batch was cut short for them (a batch stops at the
+ram's earliest end), ice that varies so that every break sends the batch back
+to one sample at a time.
 """
 
 import numpy as np
@@ -15,7 +16,7 @@ from ramming_sim.params import Scenario
 
 CASES = {
     'paper, 4.5 m: floes in the batches': ('paper', {'ice.thickness': 4.5}, 1),
-    'extended, 3.0 m: three rams, each ending inside a batch': (
+    'extended, 3.0 m: three rams, none ending on a full batch': (
         'extended', {'ice.thickness': 3.0}, 3),
     'paper, varying ice: breaks stop the batch': (
         'paper', {'ice.thickness': 4.5, 'ice.thickness_sd': 0.4,
@@ -37,6 +38,6 @@ def test_batched_rams_are_the_rams_sampled_one_by_one(case):
     assert batch.history == one.history
     for name, a, b in zip(sim_one.data._fields, sim_one.data, sim_batch.data):
         assert np.array_equal(a, b, equal_nan=True), name
-    # what makes the comparison mean something: breaks, and a ram ending inside a batch
+    # what makes the comparison mean something: breaks, and a ram ending off a full batch
     assert sum(r.floes_broken for r in one.rams) >= 1
     assert any(round(r.duration / SAMPLE_PERIOD) % BATCH for r in one.rams)

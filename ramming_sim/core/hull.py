@@ -51,6 +51,8 @@ def bow_x(pose, stem):
     report and the sim all measure arrival points with it.
     """
     x, _, pitch = pose
+    if isinstance(pitch, float):        # one sample: math is ten times quicker than numpy
+        return x + math.cos(pitch) * stem[0] - math.sin(pitch) * stem[1]
     return x + np.cos(pitch) * stem[0] - np.sin(pitch) * stem[1]
 
 

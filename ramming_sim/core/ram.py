@@ -35,9 +35,12 @@ from .simulator import Simulator
 
 #: the campaign and the logs sample the ship every 0.01 s, as the monitoring system does
 SAMPLE_PERIOD = 0.01
-#: samples per compiled call of a batched ram (1 s simulated): long enough that Python's
-#: share is small, short enough that running past the ram's end and back costs little
+#: most samples per compiled call of a batched ram (1 s simulated): long enough that
+#: Python's share is small
 BATCH = 100
+#: s: a batch stops this much before the earliest end (RamEnd compares times within 1e-9 s;
+#: the samples' times are sums of dt, exact to far better than this)
+END_MARGIN = 1e-6
 
 
 @dataclass
@@ -85,6 +88,24 @@ class RamEnd:
         if not self.ended and time - self.start_time >= self.time_limit - 1e-9:
             self.ended = self.timed_out = True
         return self.ended
+
+    def earliest_end(self, time):
+        """The earliest time (s) at which the ram can end, whatever the samples after ``time``.
+
+        A rule ends the ram once its condition has held for its duration: a
+        condition that holds now can end it at its start plus the duration, one
+        that does not at ``time`` plus the duration at the earliest (it can begin
+        no sooner than the next sample); the time limit is fixed. A batch of
+        samples that stops here never runs past the ram's end.
+        """
+        if self.ended:
+            return time
+        astern = time if math.isnan(self.astern_since) else self.astern_since
+        earliest = min(self.start_time + self.time_limit, astern + self.duration)
+        if self.stuck_duration > 0.0:
+            still = time if math.isnan(self.still_since) else self.still_since
+            earliest = min(earliest, still + self.stuck_duration)
+        return earliest
 
     @staticmethod
     def _since(since, time, holds):
@@ -176,7 +197,7 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None, batche
     start = sim.time
     end = RamEnd.for_scenario(sim.scenario.sim, start)
     ledger = RamLedger(start)
-    stem_point = sim.hull.stem_waterline
+    stem_point = tuple(sim.hull.stem_waterline.tolist())
 
     def account(time, pose, vel, loads, floes, failure_times):
         """Take one sample into the ledger, the history and the ram's end; True once ended."""
@@ -189,7 +210,7 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None, batche
         return end.update(time, vel[0], touching)
 
     if batched:
-        _batched_samples(sim, thrust, steps, account)
+        _batched_samples(sim, thrust, steps, account, end)
     else:
         if frames is not None:
             frames.append(frame(sim, start))
@@ -230,35 +251,37 @@ def _recorded_loads(row):
             row[REC_OUT + OUT_FLOE_TOUCHING] > 0.0)
 
 
-def _batched_samples(sim, thrust, steps, account):
-    """Samples :data:`BATCH` at a time, each given to ``account`` until it says the ram ended.
+def _batched_samples(sim, thrust, steps, account, end):
+    """Samples in batches of up to :data:`BATCH`, each given to ``account`` until the ram ends.
 
-    A batch runs past the ram's end; the state is then put back to the
-    batch's start and the batch run again up to the end, so the simulator
-    ends where sampling one by one ends. A batch that stops early (a break in
-    ice that varies, a full event buffer, an instability) is run again one
-    sample at a time, as :meth:`~ramming_sim.core.simulator.Simulator.advance`
-    handles those.
+    Each batch stops where the ram can end at the earliest
+    (:meth:`RamEnd.earliest_end`), so that no batch runs past the end: the
+    simulator ends where sampling one by one ends. A batch that stops early
+    (a break in ice that varies, a full event buffer, an instability) is run
+    again one sample at a time, as
+    :meth:`~ramming_sim.core.simulator.Simulator.advance` handles those.
     """
     record = np.empty((BATCH, REC_FIELDS))
+    period = steps * sim.model.dt
     while True:
+        left = (end.earliest_end(sim.time) - END_MARGIN - sim.time) / period
+        n = min(max(math.ceil(left), 1), BATCH)
         saved = sim.snapshot()
-        recorded, breaks = sim.advance_samples(BATCH, steps, thrust, record)
-        if recorded < BATCH:
+        recorded, breaks = sim.advance_samples(n, steps, thrust, record)
+        if recorded < n:
             sim.restore(saved)
-            for _ in range(BATCH):
+            for _ in range(n):
                 if _one_sample(sim, thrust, steps, account):
                     return
             continue
-        times = record[:, REC_TIME]
-        sample_of_break = np.searchsorted(times, [b.time for b in breaks]).tolist()
-        for k, row in enumerate(record.tolist()):
-            failure_times = [b.time for b, at in zip(breaks, sample_of_break) if at == k]
+        at = np.searchsorted(record[:n, REC_TIME], [b.time for b in breaks]).tolist()
+        for k, row in enumerate(record[:n].tolist()):
+            failure_times = [b.time for b, i in zip(breaks, at) if i == k] if breaks else ()
             if account(row[REC_TIME], row[REC_X:REC_PITCH + 1], row[REC_VX:REC_RATE + 1],
                        _recorded_loads(row), int(row[REC_FLOES]), failure_times):
-                if k + 1 < BATCH:
-                    sim.restore(saved)
-                    sim.advance_samples(k + 1, steps, thrust, record)
+                if k + 1 < n:
+                    raise RuntimeError(f'the ram ended {n - k - 1} samples inside a batch, '
+                                       'before RamEnd.earliest_end')
                 return
 
 
