@@ -11,6 +11,7 @@ import json
 import math
 import statistics
 
+from matplotlib.collections import PathCollection
 import numpy as np
 import pytest
 
@@ -242,6 +243,28 @@ def test_figure_shows_every_ram_and_each_band_mean(run):
     assert list(means['simulated'].get_ydata()) == [
         b['simulated']['penetration_mean_m'] for b in run['document']['bands']]
     assert ax.get_xlabel().endswith('[m]') and ax.get_ylabel().endswith('[m]')
+
+
+def test_an_sd_bar_below_a_log_axis_ends_at_its_bottom_in_an_arrowhead(run):
+    """Penetrations over a factor 10 apart take a log axis; a mean - SD <= 0 cannot be
+    drawn on it, so the bar stops at the axis' bottom and an arrowhead marks it."""
+    document = json.loads(json.dumps(run['document']))
+    spread = document['bands'][0]['simulated']
+    spread['penetration_mean_m'], spread['penetration_sd_m'] = 40.0, 90.0
+    rows = [{'em_thickness_m': 3.2, 'penetration_m': p, 'max_pitch_deg': 1.5,
+             'outcome': 'stopped'} for p in (2.0, 40.0, 300.0)]
+    ax = figure('penetration', document, rows, measured_bands([3.0, 4.5])).axes[0]
+    assert ax.get_yscale() == 'log'
+    bottom = ax.get_ylim()[0]
+    assert 0.0 < bottom < 2.0
+    bars = {c.get_label().split(' ')[0]: c for c in ax.containers}
+    low_ends = bars['simulated'].lines[2][0].get_segments()[0][:, 1]
+    assert min(low_ends) == pytest.approx(bottom)          # the first band's bar, clipped
+    heads = [c for c in ax.collections if isinstance(c, PathCollection)
+             and len(c.get_offsets()) and c.get_label().startswith('_')]
+    assert [tuple(h.get_offsets()[0]) for h in heads] == [
+        pytest.approx((bars['simulated'].lines[0].get_xdata()[0], bottom))]
+    assert any(c.get_label().startswith('SD bar reaching below') for c in ax.collections)
 
 
 def test_targets_and_trends():

@@ -5,7 +5,8 @@ point at its EM thickness (stopped rams filled, rams that reached the time
 limit hollow), the measured band means with SD bars in both directions, the
 simulated band means with SD bars beside them, and the target range of each
 target band shaded. Penetration has a logarithmic axis when simulated and
-measured differ by more than a factor 10, so both stay readable.
+measured differ by more than a factor 10, so both stay readable; an SD bar that
+reaches below the axis (mean - SD under its bottom) ends at it in an arrowhead.
 """
 
 import os
@@ -30,6 +31,22 @@ TARGETS = {'penetration': f'measured mean +- {PENETRATION_TOLERANCE:.0%}',
            'max_pitch': f'measured mean +- {PITCH_TOLERANCE_DEG:g} deg'}
 #: ratio of the largest to the smallest plotted penetration above which its axis is logarithmic
 LOG_RATIO = 10.0
+#: a log axis starts this factor below the smallest plotted penetration
+FLOOR_MARGIN = 1.5
+
+
+def _mean_and_sd(ax, x, means, sds, floor, **style):
+    """Means with SD bars; on a log axis (``floor`` its bottom) a bar whose mean - SD is
+    below the axis ends there in a downward arrowhead, rather than running out of the plot."""
+    low = [sd if floor is None or mean - sd > floor else mean - floor
+           for mean, sd in zip(means, sds)]
+    ax.errorbar(x, means, yerr=[low, sds], capsize=4, **style)
+    cut = [(xi, floor) for xi, mean, sd in zip(x, means, sds)
+           if floor is not None and mean - sd <= floor]
+    if cut:
+        ax.scatter(*zip(*cut), marker='v', s=30, color=style['color'], clip_on=False,
+                   zorder=3)
+    return bool(cut)
 
 
 def figure(name, document, rows, measured):
@@ -45,23 +62,30 @@ def figure(name, document, rows, measured):
                        linewidths=0.7, alpha=0.6, label=f'{text}, n = {len(points)}')
     by_low = {b.low: b for b in measured}
     bands = document['bands']
-    m_x = [by_low[b['band_low_m']].mean['thickness'] for b in bands]
-    m_xerr = [by_low[b['band_low_m']].sd['thickness'] for b in bands]
-    ax.errorbar(m_x, [b['measured'][mean_key] for b in bands],
-                yerr=[b['measured'][sd_key] for b in bands], xerr=m_xerr, fmt='s',
-                color='black', capsize=4, label='measured band mean +- SD (Table 3)')
-    simulated = [(x, b['simulated']) for x, b in zip(m_x, bands)
-                 if b['simulated'][mean_key] is not None]
-    if simulated:
-        ax.errorbar([x + 0.04 for x, _ in simulated], [s[mean_key] for _, s in simulated],
-                    yerr=[s[sd_key] for _, s in simulated], fmt='D', color='tab:red',
-                    capsize=4, label='simulated band mean +- SD')
     values = [r[key] for r in rows if r[key] is not None and r[key] > 0]
     values += [b['measured'][mean_key] for b in bands]
+    floor = None
     if name == 'penetration' and max(values) > LOG_RATIO * min(values):
         ax.set_yscale('log')
         ax.yaxis.set_major_formatter(ScalarFormatter())
         label = label.replace(' [', ', log scale [')
+        floor = min(values) / FLOOR_MARGIN
+        ax.set_ylim(bottom=floor)
+    m_x = [by_low[b['band_low_m']].mean['thickness'] for b in bands]
+    m_xerr = [by_low[b['band_low_m']].sd['thickness'] for b in bands]
+    cut = _mean_and_sd(ax, m_x, [b['measured'][mean_key] for b in bands],
+                 [b['measured'][sd_key] for b in bands], floor, xerr=m_xerr, fmt='s',
+                 color='black', label='measured band mean +- SD (Table 3)')
+    simulated = [(x, b['simulated']) for x, b in zip(m_x, bands)
+                 if b['simulated'][mean_key] is not None]
+    if simulated:
+        cut |= _mean_and_sd(ax, [x + 0.04 for x, _ in simulated],
+                            [s[mean_key] for _, s in simulated],
+                            [s[sd_key] for _, s in simulated], floor, fmt='D',
+                            color='tab:red', label='simulated band mean +- SD')
+    if cut:
+        ax.scatter([], [], marker='v', s=30, color='0.3',
+                   label='SD bar reaching below the axis (mean - SD < its bottom)')
     for k, b in enumerate(bands):
         if k % 2:
             ax.axvspan(b['band_low_m'], b['band_high_m'], color='0.5', alpha=0.06)
