@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from ramming_sim.core import NumericalInstabilityError, Simulator, bearing_force, breaking_length
-from ramming_sim.core.ram import SAMPLE_PERIOD, RamEnd, run_campaign
+from ramming_sim.core.model import PLATE_BOTTOM, PLATE_DEFLECTION, PLATE_TOP
+from ramming_sim.core.ram import RAM_START, SAMPLE_PERIOD, RamEnd, campaign_steps, run_campaign
+from ramming_sim.models import preset
 from ramming_sim.params import Scenario
 
 
@@ -142,3 +144,19 @@ def test_a_body_gaining_energy_from_nowhere_stops_the_run():
     sim.data.v[1, 1] = 80.0
     with pytest.raises(NumericalInstabilityError):
         sim.advance(10, 40e3)
+
+
+def test_each_ram_starts_against_the_unloaded_plate():
+    """A ram starts after the backing run: the plate's deflection (extended model) undone."""
+    sim = Simulator(Scenario().with_values({**preset('extended'), 'ice.thickness': 5.2,
+                                            'sim.initial_speed': 5.68}))
+    top, bottom = sim.data.plate[PLATE_TOP], sim.data.plate[PLATE_BOTTOM]
+    steps = campaign_steps(sim, 51e3, 2)
+    assert next(steps) == (RAM_START, 1)
+    while next(steps) != (RAM_START, 2):
+        pass
+    assert sim.data.plate[PLATE_DEFLECTION] == 0.0
+    assert sim.data.plate[PLATE_TOP] == pytest.approx(top, abs=1e-9)
+    assert sim.data.plate[PLATE_BOTTOM] == pytest.approx(bottom, abs=1e-9)
+    assert sim.data.columns.max() == pytest.approx(top, abs=1e-9)     # the seat, risen
+    assert sim.data.columns.min() < top - 1.0

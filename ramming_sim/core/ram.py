@@ -190,6 +190,7 @@ def ram_steps(sim, thrust, index, previous_arrival, history, frames=None, batche
     the same rams, history and final state.
     """
     sim.clear_floes()
+    sim.unload_plate()
     sim.place_ship_for_ram()
     yield RAM_START, index
     steps = max(int(round(SAMPLE_PERIOD / sim.model.dt)), 1)

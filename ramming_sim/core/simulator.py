@@ -31,6 +31,7 @@ from .model import (
     OUT_TOUCHING,
     PLATE_BOTTOM,
     PLATE_BREAKING,
+    PLATE_DEFLECTION,
     PLATE_EDGE,
     PLATE_THICKNESS,
     PLATE_TOP,
@@ -169,6 +170,22 @@ class Simulator:
         self.data.q[SHIP] = (self.data.plate[PLATE_EDGE] - gap - first_touch,
                              self.hull.cg_hull[1], 0.0)
         self.data.v[SHIP] = (speed, 0.0, 0.0)
+
+    def unload_plate(self):
+        """The plate as it floats with no load on it: its edge's deflection undone.
+
+        Its top, bottom and crushed columns rise by the deflection (the
+        extended model's flexure; a rigid plate has none). A campaign's ram
+        starts after the ship's backing run, a minute or more after the last
+        load, against the edge's response time of about 1 s.
+        """
+        plate = self.data.plate
+        rise = float(plate[PLATE_DEFLECTION])
+        if rise:
+            plate[PLATE_TOP] += rise
+            plate[PLATE_BOTTOM] += rise
+            self.data.columns[:] += rise
+            plate[PLATE_DEFLECTION] = 0.0
 
     def clear_floes(self):
         """Retire every floe (the paper clears the floes of one ram before the next)."""
