@@ -38,11 +38,10 @@ FLOOR_MARGIN = 1.5
 def _mean_and_sd(ax, x, means, sds, floor, **style):
     """Means with SD bars; on a log axis (``floor`` its bottom) a bar whose mean - SD is
     below the axis ends there in a downward arrowhead, rather than running out of the plot."""
-    low = [sd if floor is None or mean - sd > floor else mean - floor
-           for mean, sd in zip(means, sds)]
+    clipped = [floor is not None and mean - sd <= floor for mean, sd in zip(means, sds)]
+    low = [mean - floor if clip else sd for mean, sd, clip in zip(means, sds, clipped)]
     ax.errorbar(x, means, yerr=[low, sds], capsize=4, **style)
-    cut = [(xi, floor) for xi, mean, sd in zip(x, means, sds)
-           if floor is not None and mean - sd <= floor]
+    cut = [(xi, floor) for xi, clip in zip(x, clipped) if clip]
     if cut:
         ax.scatter(*zip(*cut), marker='v', s=30, color=style['color'], clip_on=False,
                    zorder=3)

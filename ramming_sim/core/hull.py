@@ -51,9 +51,9 @@ def bow_x(pose, stem):
     report and the sim all measure arrival points with it.
     """
     x, _, pitch = pose
-    if isinstance(pitch, float):        # one sample: math is ten times quicker than numpy
-        return x + math.cos(pitch) * stem[0] - math.sin(pitch) * stem[1]
-    return x + np.cos(pitch) * stem[0] - np.sin(pitch) * stem[1]
+    # one sample: math is ten times quicker than numpy
+    cos, sin = (math.cos, math.sin) if isinstance(pitch, float) else (np.cos, np.sin)
+    return x + cos(pitch) * stem[0] - sin(pitch) * stem[1]
 
 
 def profile_vertices(ship):
