@@ -13,8 +13,11 @@ import pytest
 
 from ramming_sim.core import Simulator, freeboard
 from ramming_sim.core.births import break_plate
+from ramming_sim.core.flank import flank_load
+from ramming_sim.core.ice import waterline_slope
 from ramming_sim.core.impulse import resolve_contacts
 from ramming_sim.core.model import PLATE_BOTTOM, PLATE_EDGE, PLATE_TOP, SHIP
+from ramming_sim.models import preset
 from ramming_sim.params import Scenario
 
 THICKNESS, SNOW = 3.0, 0.5
@@ -128,3 +131,37 @@ def test_melt_water_wets_the_hull_contacts_only():
         normal, tangential = _sliding_contact(sim, body)
         assert normal > 0
         assert abs(tangential) == pytest.approx(friction * normal, rel=1e-12)
+
+
+def _flank_model(snow):
+    values = {**preset('extended'), 'ice.thickness': THICKNESS, 'ice.snow_thickness': snow,
+              'ship.flare_angle_deg': 20.0}
+    return Simulator(Scenario().with_values(values)).model
+
+
+@pytest.mark.parametrize('z_hull', [-1.0, 0.1])
+def test_the_flanks_crush_the_snow_beside_the_stem_at_the_snows_strength(z_hull):
+    """A flank station in snow h_s on the ice: horizontal load -s b'(u) (sigma_c h + sigma_s h_s).
+
+    h is the sides' height in the ice (0 where the hull's bottom is in the snow,
+    z_hull above the ice top), h_s their height in the snow; friction f N on the
+    sides' area 2 s (h + h_s) / (cos(alpha) cos(psi)) at each pressure, against
+    the motion; the vertical load is the bare ice's (the columns bear the snow's).
+    """
+    bare, snowy = _flank_model(0.0), _flank_model(SNOW)
+    top, bottom, u, breadth, vx = _top(), _top() - THICKNESS, 6.0, 10.0, 2.0
+    with_snow = flank_load(snowy, u, breadth, 0.0, z_hull, top, bottom, vx, 0.0)
+    without = flank_load(bare, u, breadth, 0.0, z_hull, top, bottom, vx, 0.0)
+    slope = waterline_slope(u, 28.0, 28.0 / math.tan(math.radians(30.0)))
+    spacing, psi = snowy.column_spacing, math.radians(20.0)
+    ice = max(top - z_hull, 0.0)
+    snow = top + SNOW - max(z_hull, top)
+    assert with_snow[0] == pytest.approx(-spacing * slope * (SIGMA_C * ice + SIGMA_S * snow))
+    assert with_snow[1] == pytest.approx(without[1])
+    cos_a = 1.0 / math.sqrt(1.0 + (0.5 * slope) ** 2)
+    area = 2.0 * spacing * (ice + snow) / (cos_a * math.cos(psi))
+    assert with_snow[6] == pytest.approx(area)
+    normal = 2.0 * spacing * (SIGMA_C * ice + SIGMA_S * snow) / (cos_a * math.cos(psi))
+    assert with_snow[2] == pytest.approx(-0.1 * normal) and with_snow[3] == 0.0
+    assert with_snow[5] == pytest.approx(breadth - 2.0 * ice * math.tan(psi))
+    assert without[0] == pytest.approx(-spacing * slope * SIGMA_C * ice)

@@ -24,6 +24,8 @@ surface in contact (divergence theorem, docs/model.md, "Flank crushing"):
 The sides press while the hull moves into the ice beside it: v . n > 0 for
 the outward side normal n = (sin(alpha) cos(psi), -sin(psi)) in the
 vertical plane (forward and down); crushing is plastic and never pulls.
+With snow on the plate (``ice.snow_thickness``) the sides crush the snow
+beside the stem too, at the snow's strength, above the ice they crush.
 They crush only ice that is there: each column keeps the breadth of the
 channel the flanks have cut over it (``Data.channel``), and sides within it
 carry nothing, as the crushed seat keeps the stem's cut (a second ram runs
@@ -53,7 +55,8 @@ def flank_load(m, u, breadth, cut, z_hull, z_top, z_bottom, vx, vz):
     waterline reading).
     """
     wet = z_top - max(z_hull, z_bottom)
-    if wet <= 0.0 or breadth <= cut:
+    snow = z_top + m.snow_depth - max(z_hull, z_top)
+    if (wet <= 0.0 and snow <= 0.0) or breadth <= cut:
         return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
     slope = waterline_slope(u, m.breadth, m.entrance_length)
     half = 0.5 * slope
@@ -61,17 +64,31 @@ def flank_load(m, u, breadth, cut, z_hull, z_top, z_bottom, vx, vz):
     sin_a, cos_a = half / norm, 1.0 / norm
     if vx * sin_a * m.flare_cos - vz * m.flare_sin <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, z_top, breadth, 0.0
-    height = wet
+    height = max(wet, 0.0)
     if m.flare_tan > 0.0:
-        height = min(wet, 0.5 * breadth / m.flare_tan)
+        height = min(height, 0.5 * breadth / m.flare_tan)
     bottom = breadth - 2.0 * height * m.flare_tan
     s, sigma = m.column_spacing, m.compressive_strength
     fx = -sigma * s * slope * height
     fz = sigma * s * 2.0 * height * m.flare_tan
     area = 2.0 * s * height / (cos_a * m.flare_cos)
+    z_centre = z_top - 0.5 * height
+    normal = m.hull_friction * sigma * area   # f N
+    if snow > 0.0:
+        # the snow beside the stem, on the intact ice, at its own strength: the sides'
+        # horizontal load and friction; its vertical load is the waterline reading's, borne
+        # by the columns (docs/model.md, "Snow")
+        sigma_s = sigma * m.snow_strength
+        fx_s = -sigma_s * s * slope * snow
+        if fx + fx_s != 0.0:
+            z_centre = (fx * z_centre + fx_s * (z_top + 0.5 * snow)) / (fx + fx_s)
+        fx += fx_s
+        area_s = 2.0 * s * snow / (cos_a * m.flare_cos)
+        area += area_s
+        normal += m.hull_friction * sigma_s * area_s
     speed = math.hypot(vx, vz)
     gx = gz = 0.0
     if speed > 0.0:
-        friction = m.hull_friction * sigma * area * min(speed / m.friction_speed, 1.0) / speed
+        friction = normal * min(speed / m.friction_speed, 1.0) / speed
         gx, gz = -friction * vx, -friction * vz
-    return fx, fz, gx, gz, z_top - 0.5 * height, bottom, area
+    return fx, fz, gx, gz, z_centre, bottom, area
