@@ -2,9 +2,9 @@
 # Read by the sim node (--ros-args --params-file) and by `ramming-sim campaign`.
 # Units are SI unless a name says otherwise; see docs/model.md for each choice.
 # The modelling choices (ship.contact_width, ship.flank_crushing, ice.capacity_rate,
-# ice.edge_capacity_coefficient, ice.plate_flexure, and the resolution of the plate's
-# crushing, sim.ice_column_spacing) come from the model preset (`model:` below the node,
-# or `--model`: paper, the default, or extended) unless set here.
+# ice.edge_capacity_coefficient, ice.plate_flexure, ice.cusp_coefficient, and the
+# resolution of the plate's crushing, sim.ice_column_spacing) come from the model preset
+# (`model:` below the node, or `--model`: paper, the default, or extended) unless set here.
 /**/ramming_sim:
   ros__parameters:
     ship:
@@ -35,6 +35,7 @@
       friction: 0.1                # (Table 2)
       restitution: 0.7             # (Table 2)
       drag_coefficient: 0.5        # Eq. 7
+      cusp_speed_coefficient: -0.14   # s/m, C_v of the wedge's cusp (Su et al. 2010), extended model
       thickness_sd: 0.0            # m, random along-track variation (0 = uniform ice)
       thickness_correlation_length: 50.0   # m, of that variation
       thickness_seed: 0.0          # its seed

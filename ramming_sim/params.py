@@ -143,6 +143,13 @@ class IceParams(_Validated):
         "0 = Kashteljan's P spread over the contact width (the paper's plate); above 0 = "
         'C_f of the wedge-failure law C_f sigma_f h^2 for the straight edge (Su et al. 2010: '
         '3.1)', low_open=False)
+    cusp_coefficient: float = _p(
+        0.0, 0.0, 5.0, '1',
+        "0 = the plate cracks at the breaking length of Eq. 5 (the paper's beam); above 0 = "
+        "C_l of the wedge's cusp C_l l_c (1 + C_v |v_n|) (Su et al. 2010: 0.3)", low_open=False)
+    cusp_speed_coefficient: float = _p(-0.14, -1.0, 1.0, 's/m',
+                                       "C_v of that cusp's speed factor (Su et al. 2010: -0.14)",
+                                       low_open=False)
     thickness_sd: float = _p(0.0, 0.0, 10.0, 'm',
                              'SD of a random along-track variation of the thickness about '
                              'ice.thickness (0 = uniform ice)', low_open=False)

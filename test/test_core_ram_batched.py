@@ -37,6 +37,8 @@ def test_batched_rams_are_the_rams_sampled_one_by_one(case):
     assert batch.rams == one.rams
     assert batch.history == one.history
     for name, a, b in zip(sim_one.data._fields, sim_one.data, sim_batch.data):
+        if name == 'events':   # rows beyond n_events are drained: what is left there differs
+            a, b = a[:sim_one.data.n_events[0]], b[:sim_batch.data.n_events[0]]
         assert np.array_equal(a, b, equal_nan=True), name
     # what makes the comparison mean something: breaks, and a ram ending off a full batch
     assert sum(r.floes_broken for r in one.rams) >= 1

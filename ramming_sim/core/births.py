@@ -8,10 +8,12 @@ from numba import njit
 import numpy as np
 
 from .hydro import floe_mass
+from .ice import crack_distance
 from .model import (
     MAX_CIRCLES,
     OUT_CAPACITY,
     OUT_CONTACT_WIDTH,
+    OUT_NORMAL_SPEED,
     OUT_PLATE_LOAD,
     PLATE_BOTTOM,
     PLATE_BREAKING,
@@ -99,7 +101,7 @@ def spawn_floe(m, d, x, z, length, thickness, angle):
 
 @njit(cache=True)
 def break_plate(m, d):
-    """The plate within the breaking length becomes a floe; a new vertical edge (Eq. 5).
+    """The plate up to the crack becomes a floe; a new vertical edge (Eq. 5, or the cusp).
 
     The new plate is of the ice not yet reached (``next_plate``); crushing
     beyond the crack, if any, is kept (the seat's columns and the flanks' channel). The
@@ -107,7 +109,8 @@ def break_plate(m, d):
     """
     plate, columns, channel = d.plate, d.columns, d.channel
     edge, top, bottom = plate[PLATE_EDGE], plate[PLATE_TOP], plate[PLATE_BOTTOM]
-    length = plate[PLATE_BREAKING]
+    length = crack_distance(plate[PLATE_BREAKING], m.cusp_coefficient, m.cusp_speed_coefficient,
+                            d.out[OUT_NORMAL_SPEED])
     floe = spawn_floe(m, d, edge + 0.5 * length, 0.5 * (top + bottom), length, top - bottom,
                       0.0)
     k = d.n_events[0]

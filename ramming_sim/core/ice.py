@@ -92,6 +92,27 @@ def edge_capacity(ice, water):
 
 #: l_c / breaking length (Eq. 5)
 CHARACTERISTIC_PER_BREAKING = 4.0 / (math.pi * math.sqrt(2.0))
+#: the cusp's speed factor 1 + C_v |v_n| is held at this least value (see :func:`crack_distance`)
+LEAST_CUSP_SPEED_FACTOR = 0.5
+
+
+@njit(cache=True)
+def crack_distance(breaking, cusp_coefficient, cusp_speed_coefficient, normal_speed):
+    """How far from the loaded edge the plate cracks (m): the length of the floe it sheds.
+
+    ``cusp_coefficient`` 0: the breaking length of Eq. 5 (``breaking``), the
+    largest moment of the beam on elastic foundation under an end load, the
+    paper's plate. Above 0: the cusp of the wedge-failure model whose capacity
+    the extended model takes (Su, Riska & Moan 2010), R = C_l l_c (1 + C_v |v_n|)
+    with C_l = ``cusp_coefficient`` (0.3) and C_v = ``cusp_speed_coefficient``
+    (-0.14 s/m) at the load's normal speed ``normal_speed`` (m/s); the speed
+    factor is held at :data:`LEAST_CUSP_SPEED_FACTOR` beyond 3.6 m/s, so that
+    no speed gives a crack at the edge (the law was fitted at lower speeds).
+    """
+    if cusp_coefficient <= 0.0:
+        return breaking
+    factor = max(1.0 + cusp_speed_coefficient * abs(normal_speed), LEAST_CUSP_SPEED_FACTOR)
+    return cusp_coefficient * CHARACTERISTIC_PER_BREAKING * breaking * factor
 
 
 @njit(cache=True, inline='always')

@@ -55,6 +55,8 @@ class Model(NamedTuple):
     entrance_length: float      # m, length over which the waterline widens to B
     contact_width: float        # 1: forces over the waterline breadth at the contact, 0: over B
     capacity_rate: float        # c of the rate factor 1 + c |v_n|^0.4 on the capacity
+    cusp_coefficient: float     # C_l of the cusp C_l l_c (1 + C_v |v_n|); 0: Eq. 5's length
+    cusp_speed_coefficient: float   # C_v, s/m
     flank_crushing: float       # 1: the bow's flared sides crush the ice beside it, 0: off
     flare_tan: float            # tan, cos, sin of the sides' flare from the vertical
     flare_cos: float
@@ -141,7 +143,8 @@ def build_model(scenario):
             max(hull.pitch_stiffness, 0.0) * pitch_inertia),
         resistance=ship.resistance_coefficient, breadth=ship.breadth,
         entrance_length=entrance_length(ship), contact_width=ship.contact_width,
-        capacity_rate=ice.capacity_rate, flank_crushing=ship.flank_crushing,
+        capacity_rate=ice.capacity_rate, cusp_coefficient=ice.cusp_coefficient,
+        cusp_speed_coefficient=ice.cusp_speed_coefficient, flank_crushing=ship.flank_crushing,
         flare_tan=math.tan(math.radians(ship.flare_angle_deg)),
         flare_cos=math.cos(math.radians(ship.flare_angle_deg)),
         flare_sin=math.sin(math.radians(ship.flare_angle_deg)),

@@ -16,6 +16,7 @@ import numpy as np
 from .births import retire, spawn_floe
 from .compiled import entry_point
 from .hull import bow_x
+from .ice import crack_distance
 from .model import (
     N_OUT,
     OUT_CONTACT_M,
@@ -151,9 +152,13 @@ class Simulator:
         self._lay_next_plate()
 
     def _lay_next_plate(self):
-        """``next_plate``: the ice at the next crack, one breaking length ahead of the edge."""
-        d = self.data
-        crack = float(d.plate[PLATE_EDGE] + d.plate[PLATE_BREAKING])
+        """``next_plate``: the ice at the next crack, the static crack distance ahead of the edge
+
+        (the breaking length of Eq. 5, or the cusp at rest: the speed the load
+        will have when the plate breaks is not known yet)."""
+        d, m = self.data, self.model
+        crack = float(d.plate[PLATE_EDGE] + crack_distance.py_func(
+            float(d.plate[PLATE_BREAKING]), m.cusp_coefficient, m.cusp_speed_coefficient, 0.0))
         d.next_plate[:] = plate_row(self._ice_at(crack), self.scenario.water, 0.0)
 
     # --- state set-up -------------------------------------------------------------------
