@@ -102,7 +102,7 @@ class ShipParams(_Validated):
                                "1 = the bow's flared sides crush the ice beside the stem as "
                                'the waterlines widen aft (needs contact_width 1), 0 = the '
                                "paper's stem only", low_open=False)
-    flare_angle_deg: float = _p(15.0, 0.0, 80.0, 'deg',
+    flare_angle_deg: float = _p(30.0, 0.0, 80.0, 'deg',
                                 "flare of the bow's sides from the vertical in a transverse "
                                 'section (flank_crushing)', low_open=False)
     surge_added_mass: float = _p(0.0, 0.0, 1.0, '1',

@@ -170,3 +170,40 @@ def test_flexure_stage_lowers_the_plate_as_a_first_order_lag():
     data.out[OUT_PLATE_LOAD] = 20e6
     _flexure(model, data.out, data.plate, data.columns)
     assert data.plate[PLATE_DEFLECTION] == 0.0
+
+
+def test_the_crack_is_at_the_breaking_length_or_the_wedges_cusp():
+    """Eq. 5's (pi/4) sqrt(2) l_c, or Su et al.'s cusp 0.3 l_c (1 - 0.14 |v_n|), held at half."""
+    from ramming_sim.core.ice import crack_distance
+    lc = characteristic_length(4.5, E, RHO_W, G)
+    breaking = breaking_length(4.5, E, RHO_W, G)
+    assert crack_distance(breaking, 0.0, -0.14, 1.0) == breaking
+    for speed, factor in ((0.0, 1.0), (1.0, 0.86), (-2.0, 0.72), (5.0, 0.5)):
+        assert crack_distance(breaking, 0.3, -0.14, speed) == pytest.approx(0.3 * lc * factor)
+
+
+def test_an_extended_ram_sheds_cusps_the_paper_ram_breaking_lengths():
+    """Every floe of an extended campaign is a cusp of 0.5-1 times 0.3 l_c; the paper's Eq. 5."""
+    from ramming_sim.core.ram import campaign_steps, finish
+    from ramming_sim.core.simulator import Simulator
+    from ramming_sim.models import preset
+    from ramming_sim.params import Scenario
+    lengths = {}
+    for model in ('extended', 'paper'):
+        sim = Simulator(Scenario().with_values({**preset(model), 'ice.thickness': 3.0}))
+        events = []
+        steps = campaign_steps(sim, 40e3, 2)
+        original = sim.advance
+
+        def advance(n, thrust, _original=original, _events=events):
+            found = _original(n, thrust)
+            _events.extend(found)
+            return found
+        sim.advance = advance
+        finish(steps)
+        lengths[model] = [e.floe_length for e in events]
+    lc = characteristic_length(3.0, E, RHO_W, G)
+    assert len(lengths['extended']) >= 2 and len(lengths['paper']) >= 2
+    assert all(0.5 * 0.3 * lc - 1e-9 <= x <= 0.3 * lc + 1e-9 for x in lengths['extended'])
+    assert lengths['paper'] == pytest.approx([breaking_length(3.0, E, RHO_W, G)]
+                                             * len(lengths['paper']))
