@@ -183,8 +183,7 @@ def test_the_crack_is_at_the_breaking_length_or_the_wedges_cusp():
 
 
 def test_an_extended_ram_sheds_cusps_the_paper_ram_breaking_lengths():
-    """Every floe of an extended campaign is a cusp of 0.5-1 times 0.3 l_c; the paper's Eq. 5."""
-    from ramming_sim.core.ram import campaign_steps, finish
+    """Every floe of an extended ram is a cusp of 0.5-1 times 0.3 l_c; the paper's Eq. 5."""
     from ramming_sim.core.simulator import Simulator
     from ramming_sim.models import preset
     from ramming_sim.params import Scenario
@@ -192,15 +191,8 @@ def test_an_extended_ram_sheds_cusps_the_paper_ram_breaking_lengths():
     for model in ('extended', 'paper'):
         sim = Simulator(Scenario().with_values({**preset(model), 'ice.thickness': 3.0}))
         events = []
-        steps = campaign_steps(sim, 40e3, 2)
-        original = sim.advance
-
-        def advance(n, thrust, _original=original, _events=events):
-            found = _original(n, thrust)
-            _events.extend(found)
-            return found
-        sim.advance = advance
-        finish(steps)
+        while sim.time < 60.0 and len(events) < 3:
+            events += sim.advance(200, 40e3)
         lengths[model] = [e.floe_length for e in events]
     lc = characteristic_length(3.0, E, RHO_W, G)
     assert len(lengths['extended']) >= 2 and len(lengths['paper']) >= 2
