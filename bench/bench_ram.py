@@ -56,18 +56,18 @@ def _restore(d, saved):
 
 
 @njit(cache=True)
-def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, forces, corners):
+def _run_prefix(prefix, repeats, m, d, saved, thrust, world_hull, forces, corners, turn):
     """``repeats`` times: restore ``saved``, then run the first ``prefix`` stages."""
     contact_buffers = floe_contact_buffers(d.q.shape[0], m.hull.shape[0])
     for _ in range(repeats):
         _restore(d, saved)
         if prefix >= 1:
-            _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners)
+            _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners, turn)
         if prefix >= 2:
             _contacts(m, d.q, d.v, d.plate, d.columns, d.channel, d.out, world_hull, forces)
             d.n_contacts[0] = 0
             if d.alive[1:].any():
-                detect_floe_contacts(m, d, world_hull, contact_buffers)
+                detect_floe_contacts(m, d, world_hull, turn, contact_buffers)
         if prefix >= 3:
             _impulses(m, d.q, d.v, d.alive, d.inv_mass, d.inv_inertia, forces, d.contacts,
                       d.n_contacts[0], d.out)
@@ -102,7 +102,8 @@ def prefix_costs(model, states):
     costs = np.zeros((len(states), len(STAGES) + 1))
     for row, saved in enumerate(states):
         work = copy_data(saved)
-        buffers = (np.empty_like(model.hull), np.zeros((work.q.shape[0], 3)), np.zeros((4, 2)))
+        buffers = (np.empty_like(model.hull), np.zeros((work.q.shape[0], 3)), np.zeros((4, 2)),
+                   np.zeros((work.q.shape[0], 2)))
         # a throw-away call compiles (or loads) this file's timing loop outside the timings
         _run_prefix(len(STAGES), 1, model, work, saved, THRUST, *buffers)
         for prefix in range(len(STAGES) + 1):

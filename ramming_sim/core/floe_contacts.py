@@ -191,13 +191,17 @@ def _against_hull(q, turn, circles, sides, a, r, world_hull, normals, acc):
             left, right = world_hull[j, 0], world_hull[j + 1, 0]
             if right < x_low or left > x_high:
                 continue
+            ax, az, nx, nz = world_hull[j, 0], world_hull[j, 1], normals[j, 0], normals[j, 1]
+            dist0 = (px - ax) * nx + (pz - az) * nz
+            dist1 = (ex - ax) * nx + (ez - az) * nz
+            if (min(dist0, dist1) > r + BOX_TEST_MARGIN
+                    or max(dist0, dist1) < -HULL_DEPTH_LIMIT - BOX_TEST_MARGIN):
+                continue
             if j == 0:
                 left -= BOX_TEST_MARGIN
             if j == n_segments - 1:
                 right += BOX_TEST_MARGIN
             i0, i1 = indices_between(px, dx, left, right, 0, last)
-            ax, az, nx, nz = world_hull[j, 0], world_hull[j, 1], normals[j, 0], normals[j, 1]
-            dist0 = (px - ax) * nx + (pz - az) * nz
             i0, i1 = indices_between(dist0, dx * nx + dz * nz, -HULL_DEPTH_LIMIT, r, i0, i1)
             if i0 <= i1:
                 add_run_against_line(px, pz, dx, dz, i0, i1, r, ax, az, nx, nz, acc)
@@ -269,8 +273,11 @@ def _circles_against_floe(q, turn, size, circles, sides, circle_radius, a, b, si
             continue
         last = count - 1
         px, pz = circles[a, first, 0], circles[a, first, 1]
-        sx, sz = _spacing(px, pz, circles[a, first + last, 0], circles[a, first + last, 1],
-                          last)
+        ex, ez = circles[a, first + last, 0], circles[a, first + last, 1]
+        if (max(px, ex) < bx - grow_x or min(px, ex) > bx + grow_x
+                or max(pz, ez) < bz - grow_z or min(pz, ez) > bz + grow_z):
+            continue
+        sx, sz = _spacing(px, pz, ex, ez, last)
         i0, i1 = indices_in_box(px, pz, sx, sz, bx - grow_x, bx + grow_x, bz - grow_z,
                                 bz + grow_z, last)
         for i in range(first + i0, first + i1 + 1):
@@ -312,15 +319,15 @@ def _reach(size, a):
 def floe_contact_buffers(n_bodies, n_hull_points):
     """Work arrays of :func:`detect_floe_contacts`, made once per run of steps, not per step.
 
-    The hull segments' normals, each body's cosine and sine of its angle, a
-    floe outline's corners and one merged contact's sums.
+    The hull segments' normals, a floe outline's corners, one merged
+    contact's sums and each floe's reach (:func:`_reach`).
     """
-    return (np.empty((n_hull_points - 1, 2)), np.empty((n_bodies, 2)), np.empty((4, 2)),
-            np.zeros(6))
+    return (np.empty((n_hull_points - 1, 2)), np.empty((4, 2)), np.zeros(6),
+            np.zeros(n_bodies))
 
 
 @njit(cache=True, inline='always')
-def detect_floe_contacts(m, d, world_hull, buffers):
+def detect_floe_contacts(m, d, world_hull, turn, buffers):
     """Circle contacts of every live floe with the ship, the plate and other floes.
 
     They are appended to ``d.contacts``; the caller empties it first. The
@@ -330,25 +337,26 @@ def detect_floe_contacts(m, d, world_hull, buffers):
     circle centre, so these tests never drop a contact the circles would
     find, and the contacts are those of testing every circle. The arrays of
     ``d`` are taken out once: handing ``d`` itself on costs the compiled
-    code a reference count per array. The cosine and sine of each floe's
-    angle are taken once (``turn``), not once per test. ``buffers`` are
-    those of :func:`floe_contact_buffers`.
+    code a reference count per array. ``turn`` holds the cosine and sine of
+    each live floe's angle (:func:`~ramming_sim.core.geometry.floe_turns`),
+    taken once a step, not once per test. ``buffers`` are those of
+    :func:`floe_contact_buffers`. Two floes farther apart than the sum of
+    their reaches are not tested (squared distances: no square root a pair).
     """
     q, size, alive, columns = d.q, d.size, d.alive, d.columns
     edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
     offset = int(d.plate[PLATE_WINDOW_OFFSET])
     circles, circle_radius = d.circles, d.circle_radius
     sides, contacts, n_contacts = d.circle_sides, d.contacts, d.n_contacts
-    normals, turn, corners, acc = buffers
+    normals, corners, acc, reach = buffers
     hull_normals(world_hull, normals)
     n = q.shape[0]
     for a in range(1, n):
         if alive[a]:
-            turn[a, 0], turn[a, 1] = np.cos(q[a, 2]), np.sin(q[a, 2])
+            reach[a] = _reach(size, a)
     for a in range(1, n):
         if not alive[a]:
             continue
-        reach = _reach(size, a)
         xa, za = q[a, 0], q[a, 1]
         r = circle_radius[a]
         _outline(q, turn, size, a, corners)
@@ -359,7 +367,7 @@ def detect_floe_contacts(m, d, world_hull, buffers):
             _against_hull(q, turn, circles, sides, a, r, world_hull, normals, acc)
             _add_contact(contacts, n_contacts, a, SHIP, acc[0], acc[1], acc[2], acc[3], acc[4],
                          acc[5])
-        if xa + reach > edge and za - reach < top:
+        if xa + reach[a] > edge and za - reach[a] < top:
             acc[:] = 0.0
             _against_plate(m, q, turn, circles, sides, a, r, columns, edge, offset, top, bottom,
                            acc)
@@ -368,7 +376,8 @@ def detect_floe_contacts(m, d, world_hull, buffers):
         for b in range(a + 1, n):
             if not alive[b]:
                 continue
-            if np.hypot(q[b, 0] - xa, q[b, 1] - za) > reach + _reach(size, b):
+            apart_x, apart_z, reaches = q[b, 0] - xa, q[b, 1] - za, reach[a] + reach[b]
+            if apart_x * apart_x + apart_z * apart_z > reaches * reaches:
                 continue
             if _floes_apart(q, turn, size, circle_radius, a, b):
                 continue

@@ -35,8 +35,11 @@ def floe_mass(m, length, thickness):
 
 
 @njit(cache=True, inline='always')
-def floe_forces(m, q, v, length, thickness, corners):
+def floe_forces(m, q, v, length, thickness, c, s, corners):
     """Gravity, buoyancy and quadratic drag (Eq. 7) on one rectangular floe.
+
+    ``c`` and ``s`` are the cosine and sine of its angle (the step takes them
+    once for the forces and the contacts: :func:`~ramming_sim.core.geometry.floe_turns`).
 
     Drag acts on the immersed part: the projected length of the rectangle
     across the velocity times the immersed fraction. Rotation is resisted by
@@ -48,7 +51,6 @@ def floe_forces(m, q, v, length, thickness, corners):
     corners[1, 0], corners[1, 1] = hx, -hz
     corners[2, 0], corners[2, 1] = hx, hz
     corners[3, 0], corners[3, 1] = -hx, hz
-    c, s = np.cos(q[2]), np.sin(q[2])
     for i in range(4):
         lx, lz = corners[i, 0], corners[i, 1]
         corners[i, 0] = q[0] + c * lx - s * lz

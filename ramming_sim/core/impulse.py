@@ -13,17 +13,22 @@ from .model import (
 
 
 @njit(cache=True, inline='always')
-def impulse_magnitude(v_rel, restitution, inv_mass_a, inv_mass_b, inv_inertia_a,
-                      inv_inertia_b, ra_x_n, rb_x_n):
-    """j = -(1 + e) v_rel / (1/m_a + 1/m_b + (r_a x n)^2 / I_a + (r_b x n)^2 / I_b), Eq. 6.
+def effective_inverse_mass(inv_mass_a, inv_mass_b, inv_inertia_a, inv_inertia_b, ra_x_d,
+                           rb_x_d):
+    """1/m_a + 1/m_b + (r_a x d)^2 / I_a + (r_b x d)^2 / I_b along a unit direction d, Eq. 6.
 
-    The 2D form of Baraff's impulse; ``ra_x_n`` is the scalar cross product
-    of the lever arm of body a with the contact normal. Eq. 6 as printed
-    pairs each inverse inertia with the other body's lever arm: a typo.
-    ``inv_mass_a`` and ``inv_mass_b`` are the inverse masses along n
+    The denominator of Baraff's impulse in 2D; ``ra_x_d`` is the scalar cross
+    product of the lever arm of body a with d. Eq. 6 as printed pairs each
+    inverse inertia with the other body's lever arm: a typo.
+    ``inv_mass_a`` and ``inv_mass_b`` are the inverse masses along d
     (:func:`along`): the ship's differ in x and z by its added masses.
     """
-    k = inv_mass_a + inv_mass_b + inv_inertia_a * ra_x_n ** 2 + inv_inertia_b * rb_x_n ** 2
+    return inv_mass_a + inv_mass_b + inv_inertia_a * ra_x_d ** 2 + inv_inertia_b * rb_x_d ** 2
+
+
+@njit(cache=True, inline='always')
+def impulse_magnitude(v_rel, restitution, k):
+    """j = -(1 + e) v_rel / k, Eq. 6, with k of :func:`effective_inverse_mass` along n."""
     return -(1.0 + restitution) * v_rel / k
 
 
@@ -77,19 +82,34 @@ def _lever_arms(q, inv_mass, inv_inertia, contacts, k):
 
 @njit(cache=True, inline='always')
 def _prepare(m, q, v, inv_mass, inv_inertia, contacts, n):
-    """Target normal speed of each contact: restitution of the approach (Eq. 6).
+    """Target normal speed of each contact (restitution of the approach, Eq. 6) and its
+    effective inverse masses along the normal and the tangent.
 
     Bodies that overlap beyond the slop separate at up to ``separation_speed``,
     by impulses, so that pushing a floe out of the hull costs the ship momentum.
+    The lever arms do not change within a step, so neither do the effective
+    masses (:func:`effective_inverse_mass`) that every pass of :func:`_sweeps` divides by.
     """
     for k in range(n):
-        a, b, rax, raz, rbx, rbz, _, _, _ = _lever_arms(q, inv_mass, inv_inertia, contacts, k)
+        a, b, rax, raz, rbx, rbz, inv_mbx, inv_mbz, inv_ib = _lever_arms(
+            q, inv_mass, inv_inertia, contacts, k)
+        nx, nz = contacts[k, 4], contacts[k, 5]
         vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-        v_n = vx * contacts[k, 4] + vz * contacts[k, 5]
+        v_n = vx * nx + vz * nz
         bias = min(m.position_correction * max(contacts[k, 6] - m.penetration_slop, 0.0) / m.dt,
                    m.separation_speed)
         contacts[k, 7] = contacts[k, 8] = 0.0
         contacts[k, 9] = max(-m.restitution * v_n if v_n < 0.0 else 0.0, bias)
+        inv_max, inv_maz = inv_mass[a, 0], inv_mass[a, 1]
+        tx, tz = -nz, nx
+        contacts[k, 10] = effective_inverse_mass(along(inv_max, inv_maz, nz),
+                                                 along(inv_mbx, inv_mbz, nz), inv_inertia[a],
+                                                 inv_ib, cross(rax, raz, nx, nz),
+                                                 cross(rbx, rbz, nx, nz))
+        contacts[k, 11] = effective_inverse_mass(along(inv_max, inv_maz, tz),
+                                                 along(inv_mbx, inv_mbz, tz), inv_inertia[a],
+                                                 inv_ib, cross(rax, raz, tx, tz),
+                                                 cross(rbx, rbz, tx, tz))
 
 
 @njit(cache=True, inline='always')
@@ -107,10 +127,7 @@ def _sweeps(friction, hull_friction, passes, q, v, inv_mass, inv_inertia, contac
             inv_max, inv_maz = inv_mass[a, 0], inv_mass[a, 1]
             nx, nz = contacts[k, 4], contacts[k, 5]
             vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-            j_step = impulse_magnitude(vx * nx + vz * nz - contacts[k, 9], 0.0,
-                                       along(inv_max, inv_maz, nz), along(inv_mbx, inv_mbz, nz),
-                                       inv_inertia[a], inv_ib, cross(rax, raz, nx, nz),
-                                       cross(rbx, rbz, nx, nz))
+            j_step = impulse_magnitude(vx * nx + vz * nz - contacts[k, 9], 0.0, contacts[k, 10])
             j_total = max(contacts[k, 7] + j_step, 0.0)
             j = j_total - contacts[k, 7]
             contacts[k, 7] = j_total
@@ -119,11 +136,9 @@ def _sweeps(friction, hull_friction, passes, q, v, inv_mass, inv_inertia, contac
                 _apply(v, b, -j * nx, -j * nz, rbx, rbz, inv_mbx, inv_mbz, inv_ib)
             tx, tz = -nz, nx
             vx, vz = _relative_velocity(v, a, b, rax, raz, rbx, rbz)
-            kt = (along(inv_max, inv_maz, tz) + along(inv_mbx, inv_mbz, tz)
-                  + inv_inertia[a] * cross(rax, raz, tx, tz) ** 2
-                  + inv_ib * cross(rbx, rbz, tx, tz) ** 2)
             limit = (hull_friction if b == SHIP else friction) * contacts[k, 7]
-            jt_total = min(max(contacts[k, 8] - (vx * tx + vz * tz) / kt, -limit), limit)
+            jt_total = min(max(contacts[k, 8] - (vx * tx + vz * tz) / contacts[k, 11], -limit),
+                           limit)
             jt = jt_total - contacts[k, 8]
             contacts[k, 8] = jt_total
             _apply(v, a, jt * tx, jt * tz, rax, raz, inv_max, inv_maz, inv_inertia[a])

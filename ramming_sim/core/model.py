@@ -116,7 +116,7 @@ class Data(NamedTuple):
     #                         floe id, contact width (m)
     n_events: np.ndarray    # (1,) int
     out: np.ndarray         # (N_OUT,) outputs of the last step
-    contacts: np.ndarray    # (C, 10) a, b, px, pz, nx, nz, depth, j_n, j_t, target v_n
+    contacts: np.ndarray    # (C, 12) a, b, px, pz, nx, nz, depth, j_n, j_t, target v_n, k_n, k_t
     n_contacts: np.ndarray  # (1,) int
 
 
@@ -184,7 +184,7 @@ def new_data(scenario, model):
         columns=np.zeros(n_columns), channel=np.zeros(n_columns),
         events=np.zeros((MAX_EVENTS, 7)), n_events=np.zeros(1, dtype=np.int64),
         out=np.zeros(N_OUT),
-        contacts=np.zeros((4 * n_bodies * n_bodies, 10)), n_contacts=np.zeros(1, np.int64))
+        contacts=np.zeros((4 * n_bodies * n_bodies, 12)), n_contacts=np.zeros(1, np.int64))
     data.alive[SHIP] = True
     surge_mass, heave_mass, pitch_inertia = effective_masses(scenario.ship, model.ship_mass,
                                                              model.ship_inertia)

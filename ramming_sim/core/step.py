@@ -22,6 +22,7 @@ import numpy as np
 from .births import break_plate, retire_far_floes
 from .contact import crush_plate
 from .floe_contacts import detect_floe_contacts, floe_contact_buffers
+from .geometry import floe_turns
 from .hydro import floe_forces, ship_forces
 from .ice import bearing_capacity, edge_response_time
 from .impulse import apply_impulses, correct_positions
@@ -64,14 +65,16 @@ def _unstable(q, v, alive):
 
 
 @njit(cache=True, inline='always')
-def _forces(m, q, v, alive, size, thrust, world_hull, forces, corners):
-    """Stage 1: every body force, into ``forces`` (B, 3)."""
+def _forces(m, q, v, alive, size, thrust, world_hull, forces, corners, turn):
+    """Stage 1: every body force, into ``forces`` (B, 3); the floes' ``turn`` for the step."""
     forces[:] = 0.0
     fx, fz, mo = ship_forces(m, q[SHIP], v[SHIP], thrust, world_hull)
     forces[SHIP, 0], forces[SHIP, 1], forces[SHIP, 2] = fx, fz, mo
+    floe_turns(q, alive, turn)
     for b in range(1, q.shape[0]):
         if alive[b]:
-            fx, fz, mo = floe_forces(m, q[b], v[b], size[b, 0], size[b, 1], corners)
+            fx, fz, mo = floe_forces(m, q[b], v[b], size[b, 0], size[b, 1], turn[b, 0],
+                                     turn[b, 1], corners)
             forces[b, 0], forces[b, 1], forces[b, 2] = fx, fz, mo
 
 
@@ -171,14 +174,15 @@ def run_steps(m, d, thrust, n_steps, mean):
     world_hull = np.empty_like(m.hull)
     forces = np.zeros((d.q.shape[0], 3))
     corners = np.zeros((4, 2))
+    turn = np.zeros((d.q.shape[0], 2))
     buffers = floe_contact_buffers(d.q.shape[0], m.hull.shape[0])
     mean[:] = 0.0
     for k in range(n_steps):
-        _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners)
+        _forces(m, d.q, d.v, d.alive, d.size, thrust, world_hull, forces, corners, turn)
         _contacts(m, d.q, d.v, d.plate, d.columns, d.channel, d.out, world_hull, forces)
         d.n_contacts[0] = 0
         if d.alive[1:].any():
-            detect_floe_contacts(m, d, world_hull, buffers)
+            detect_floe_contacts(m, d, world_hull, turn, buffers)
         _impulses(m, d.q, d.v, d.alive, d.inv_mass, d.inv_inertia, forces, d.contacts,
                   d.n_contacts[0], d.out)
         _integrate(m, d.q, d.v, d.alive, d.inv_mass, d.contacts, d.n_contacts[0], d.time)
