@@ -17,7 +17,7 @@ from ramming_sim.core.floe_contacts import (
     detect_floe_contacts,
     floe_contact_buffers,
 )
-from ramming_sim.core.geometry import floe_turns, to_world
+from ramming_sim.core.geometry import to_world
 from ramming_sim.core.model import PLATE, PLATE_BOTTOM, PLATE_EDGE, PLATE_TOP, SHIP
 from ramming_sim.params import Scenario
 
@@ -118,8 +118,7 @@ def test_floe_contacts_are_those_of_testing_every_circle(seed):
         sim.data.alive[1:] = False
         _scatter_floes(sim, world_hull, rng)
         sim.data.n_contacts[0] = 0
-        turn = np.zeros((sim.data.q.shape[0], 2))
-        floe_turns(sim.data.q, sim.data.alive, turn)
+        turn = np.column_stack([np.cos(sim.data.q[:, 2]), np.sin(sim.data.q[:, 2])])
         detect_floe_contacts(sim.model, sim.data, world_hull, turn,
                              floe_contact_buffers(sim.data.q.shape[0], world_hull.shape[0]))
         got = sim.data.contacts[:sim.data.n_contacts[0]]

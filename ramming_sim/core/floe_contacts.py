@@ -176,7 +176,10 @@ def _against_hull(q, turn, circles, sides, a, r, world_hull, normals, acc):
     taken as not touching the lower surface). Each side of the floe is a run of evenly
     spaced circles (``sides`` of them per side), so under one segment these
     are one interval of the run, summed in closed form
-    (:mod:`~ramming_sim.core.circle_runs`).
+    (:mod:`~ramming_sim.core.circle_runs`). The distance is linear along a
+    run, so a run whose end circles are both beyond the same bound has no
+    circle between them that touches, and it is passed over before the
+    interval's divisions.
     """
     c, s = turn[a, 0], turn[a, 1]
     n_segments = world_hull.shape[0] - 1
@@ -255,7 +258,9 @@ def _circles_against_floe(q, turn, size, circles, sides, circle_radius, a, b, si
     around ``b``'s centre (``reach_x``, ``reach_z``). On each side's run of
     circles those within it are one interval
     (:func:`~ramming_sim.core.circle_runs.indices_in_box`, with a margin for
-    rounding); only these are put in world coordinates and tested.
+    rounding); only these are put in world coordinates and tested. A run
+    whose end circles both lie beyond one side of that rectangle is passed
+    over before the interval's divisions.
     """
     ca, sa = turn[a, 0], turn[a, 1]
     cb, sb = turn[b, 0], turn[b, 1]
@@ -338,10 +343,10 @@ def detect_floe_contacts(m, d, world_hull, turn, buffers):
     find, and the contacts are those of testing every circle. The arrays of
     ``d`` are taken out once: handing ``d`` itself on costs the compiled
     code a reference count per array. ``turn`` holds the cosine and sine of
-    each live floe's angle (:func:`~ramming_sim.core.geometry.floe_turns`),
-    taken once a step, not once per test. ``buffers`` are those of
-    :func:`floe_contact_buffers`. Two floes farther apart than the sum of
-    their reaches are not tested (squared distances: no square root a pair).
+    each live floe's angle, taken in the step's first stage, once a step, not
+    once per test. ``buffers`` are those of :func:`floe_contact_buffers`. Two
+    floes farther apart than the sum of their reaches are not tested (squared
+    distances: no square root a pair).
     """
     q, size, alive, columns = d.q, d.size, d.alive, d.columns
     edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]

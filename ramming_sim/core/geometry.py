@@ -18,18 +18,6 @@ def to_world(q, local, out):
 
 
 @njit(cache=True, inline='always')
-def floe_turns(q, alive, turn):
-    """Cosine and sine of each live floe's angle into ``turn`` (B, 2), once a step.
-
-    The floe forces and the floe contacts of a step both turn the floes' outlines into
-    the world; the two trigonometric calls are most of a floe's own geometry.
-    """
-    for b in range(1, q.shape[0]):
-        if alive[b]:
-            turn[b, 0], turn[b, 1] = np.cos(q[b, 2]), np.sin(q[b, 2])
-
-
-@njit(cache=True, inline='always')
 def point_velocity(v, b, rx, rz):
     """Velocity of the point of body ``b`` at offset (rx, rz) from its centre of mass.
 

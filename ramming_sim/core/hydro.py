@@ -39,7 +39,7 @@ def floe_forces(m, q, v, length, thickness, c, s, corners):
     """Gravity, buoyancy and quadratic drag (Eq. 7) on one rectangular floe.
 
     ``c`` and ``s`` are the cosine and sine of its angle (the step takes them
-    once for the forces and the contacts: :func:`~ramming_sim.core.geometry.floe_turns`).
+    once for the forces and the contacts, in its first stage).
 
     Drag acts on the immersed part: the projected length of the rectangle
     across the velocity times the immersed fraction. Rotation is resisted by

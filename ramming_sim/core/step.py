@@ -22,7 +22,6 @@ import numpy as np
 from .births import break_plate, retire_far_floes
 from .contact import crush_plate
 from .floe_contacts import detect_floe_contacts, floe_contact_buffers
-from .geometry import floe_turns
 from .hydro import floe_forces, ship_forces
 from .ice import bearing_capacity, edge_response_time
 from .impulse import apply_impulses, correct_positions
@@ -66,13 +65,17 @@ def _unstable(q, v, alive):
 
 @njit(cache=True, inline='always')
 def _forces(m, q, v, alive, size, thrust, world_hull, forces, corners, turn):
-    """Stage 1: every body force, into ``forces`` (B, 3); the floes' ``turn`` for the step."""
+    """Stage 1: every body force, into ``forces`` (B, 3).
+
+    The cosine and sine of each live floe's angle go into ``turn`` (B, 2) on
+    the way: the floe forces and the floe contacts of the step both need them.
+    """
     forces[:] = 0.0
     fx, fz, mo = ship_forces(m, q[SHIP], v[SHIP], thrust, world_hull)
     forces[SHIP, 0], forces[SHIP, 1], forces[SHIP, 2] = fx, fz, mo
-    floe_turns(q, alive, turn)
     for b in range(1, q.shape[0]):
         if alive[b]:
+            turn[b, 0], turn[b, 1] = np.cos(q[b, 2]), np.sin(q[b, 2])
             fx, fz, mo = floe_forces(m, q[b], v[b], size[b, 0], size[b, 1], turn[b, 0],
                                      turn[b, 1], corners)
             forces[b, 0], forces[b, 1], forces[b, 2] = fx, fz, mo
