@@ -67,7 +67,10 @@ def run(tmp_path_factory):
 
 def test_json_has_exactly_the_documented_fields(run):
     document = run['document']
-    assert set(document) == {'model', 'samples', 'seed', 'bands', 'trends'}
+    assert set(document) == {'model', 'samples', 'seed', 'snow', 'bands', 'trends'}
+    # the paper model took the whole EM reading as ice
+    assert document['snow'] == {'fraction': None, 'thickness_m': 0.0, 'density_kg_m3': 350.0,
+                                'compressive_strength_pa': 1e5}
     assert (document['model'], document['samples'], document['seed']) == ('paper', 2, 3)
     assert set(document['trends']) == {'penetration_falls_with_thickness',
                                        'max_pitch_rises_with_thickness'}
@@ -354,8 +357,27 @@ def test_the_extended_model_takes_table_3s_snow_off_each_em_reading():
 def test_the_command_line_sets_the_snow_or_the_extended_model_takes_table_3s(extra, snow):
     args = build_parser('validate').parse_args(
         ['validate', *SHORT, '--model', 'extended', '--bands', '4.5', '--samples', '1', *extra])
-    _, rows, _ = validate_command(args)
+    document, rows, _ = validate_command(args)
     assert [row['snow_thickness_m'] for row in rows] == [snow]
+    fraction = 0.0 if '--snow-fraction' in extra else None
+    assert document['snow']['fraction'] == fraction
+    assert document['snow']['thickness_m'] == (None if fraction is not None else snow)
+
+
+@pytest.mark.parametrize('file_snow, snow', [(None, 0.5), (0.0, 0.0), (0.3, 0.3)])
+def test_a_scenario_file_of_the_users_own_sets_the_snow_a_zero_included(tmp_path, file_snow,
+                                                                         snow):
+    lines = ['/**/ramming_sim:', '  ros__parameters:', '    ship:', '      flare_angle_deg: 30.0']
+    if file_snow is not None:
+        lines += ['    ice:', f'      snow_thickness: {file_snow}']
+    config = tmp_path / 'mine.yaml'
+    config.write_text('\n'.join(lines) + '\n', encoding='utf-8')
+    args = build_parser('validate').parse_args(
+        ['validate', *SHORT, '--model', 'extended', '--bands', '4.5', '--samples', '1',
+         '--config', str(config)])
+    document, rows, _ = validate_command(args)
+    assert [row['snow_thickness_m'] for row in rows] == [snow]
+    assert document['snow']['thickness_m'] == snow
 
 
 def test_ice_that_varies_along_the_track_varies_differently_under_each_ram():

@@ -83,7 +83,8 @@ def protocol_base(base, model, snow_fraction=None, snow_set=False):
     """The scenario the protocol draws about: for the extended model, with Table 3's snow.
 
     Where neither ``snow_fraction`` nor the scenario's ``ice.snow_thickness``
-    gives the snow (``snow_set``: the command line set it, 0 included), the
+    gives the snow (``snow_set``: the command line or the user's own scenario
+    file set it, 0 included), the
     extended model takes :data:`TABLE3_SNOW` off each EM reading; the paper
     model none (it took the reading as ice). ``--snow-fraction 0`` or
     ``--set ice.snow_thickness=0`` runs the extended model on bare ice.

@@ -60,6 +60,17 @@ def named_on_command_line(args):
     return named | {name for name in names() if getattr(args, name, None) is not None}
 
 
+def named_in_config_file(args):
+    """The dotted parameter names the user's own ``--config`` file sets (none without one).
+
+    Unlike the default file, which names every parameter, a file the user gave
+    says what its author chose, a 0 included.
+    """
+    if not getattr(args, 'config', None):
+        return set()
+    return set(read_parameters(args.config)) - {'model'}
+
+
 def thickness_profile_of(args):
     """The profile file of a command line: ``--thickness-profile``, else the scenario
     file's ``ice.thickness_profile`` (the sim node's parameter), else None."""

@@ -14,7 +14,8 @@ the protocol sets the thickness, initial speed and thrust of each ram, and
 the ice properties scatter about the scenario's values. The EM reading is
 snow + ice: the extended model takes Table 3's snow off it
 (:data:`~ramming_sim.batch.validation.TABLE3_SNOW`) unless ``--snow-fraction``
-or ``ice.snow_thickness`` gives the snow.
+or ``ice.snow_thickness`` (on the command line or in the user's ``--config``
+file) gives the snow; the JSON document says which snow it took (``snow``).
 """
 
 import csv
@@ -39,6 +40,7 @@ from .scenario_args import (
     add_resistance_argument,
     add_scenario_arguments,
     model_of,
+    named_in_config_file,
     named_on_command_line,
 )
 
@@ -62,7 +64,8 @@ def add_arguments(parser):
                              'from 3.0 to 5.7 m; 1.8 adds the 1.8-3.0 band)')
     parser.add_argument('--snow-fraction', type=float, metavar='F',
                         help='share of each EM reading (snow + ice) that is snow, 0 <= F < 1 '
-                             '(default: the snow is ice.snow_thickness if set, else for the '
+                             '(default: the snow is ice.snow_thickness if the command line '
+                             'or your --config file sets it, else for the '
                              "extended model Table 3's 0.5 m of compacted snow, calibrated, "
                              'for the paper model none: all ice, as the paper; docs/model.md, '
                              '"Snow"; 0, or --set ice.snow_thickness=0: bare ice)')
@@ -108,8 +111,9 @@ def validate(args):
     """The JSON document of a command line, the per-ram rows and the measured bands."""
     _check(args)
     bands = measured_bands(None if args.bands is None else parse_values('--bands', args.bands))
+    chosen = named_on_command_line(args) | named_in_config_file(args)
     base = protocol_base(campaign_scenario(args), model_of(args), args.snow_fraction,
-                         'ice.snow_thickness' in named_on_command_line(args))
+                         'ice.snow_thickness' in chosen)
     if args.out is not None:
         _check_out(args.out)
     rams = draw_protocol(bands, base, args.samples, args.seed, args.snow_fraction)
@@ -118,8 +122,22 @@ def validate(args):
     results = [band_result(band, [r for r in rows if r['band_low_m'] == band.low])
                for band in bands]
     document = {'model': model_of(args), 'samples': args.samples, 'seed': args.seed,
-                'bands': results, 'trends': trends(results)}
+                'snow': snow_record(base, args.snow_fraction), 'bands': results,
+                'trends': trends(results)}
     return document, rows, bands
+
+
+def snow_record(base, snow_fraction):
+    """The snow the protocol took off each EM reading, for the JSON document.
+
+    A share of each reading (``fraction``) or one depth for every ram
+    (``thickness_m``); the other is None. Density and strength are the
+    snow's (docs/model.md, "Snow").
+    """
+    return {'fraction': snow_fraction,
+            'thickness_m': None if snow_fraction is not None else base.ice.snow_thickness,
+            'density_kg_m3': base.ice.snow_density,
+            'compressive_strength_pa': base.ice.snow_compressive_strength}
 
 
 def _cell(mean, sd, digits):
