@@ -1,5 +1,6 @@
 """The crushed seat's window: it rolls on over ice crushed through, and a crack re-bases it."""
 
+from core_helpers import SOFT_UNBREAKABLE
 import numpy as np
 import pytest
 
@@ -14,15 +15,7 @@ from ramming_sim.core.model import (
 )
 from ramming_sim.core.ram import campaign_steps, run_campaign
 from ramming_sim.core.seat import ROLL_AT, roll_window
-from ramming_sim.models import preset
 from ramming_sim.params import Scenario
-
-#: a ram of validate's 3.0-3.5 m band that crushes on without breaking the plate: soft
-#: ice (sigma_c 0.33 MPa) too strong in bending (sigma_f 5 MPa) to break under the bow
-SOFT_UNBREAKABLE = {**preset('extended'), 'ice.thickness': 3.294,
-                    'ice.compressive_strength': 0.334e6, 'ice.flexural_strength': 5.0e6,
-                    'ice.youngs_modulus': 0.5e9, 'sim.initial_speed': 5.68,
-                    'ship.resistance_coefficient': 0.0}
 
 
 def _sim(window):

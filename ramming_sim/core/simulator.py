@@ -354,6 +354,18 @@ class Simulator:
     def plate_thickness(self):
         return float(self.data.plate[PLATE_THICKNESS])
 
+    @property
+    def seat_window_end(self):
+        """World x (m) of the far end of the crushed seat's window of columns.
+
+        The window rolls on with a bow that crushes on without breaking the
+        plate (:mod:`~ramming_sim.core.seat`), so it starts ``offset`` columns
+        past the edge; the intact plate reaches at least this far.
+        """
+        d = self.data
+        columns = d.plate[PLATE_WINDOW_OFFSET] + d.columns.shape[0]
+        return float(d.plate[PLATE_EDGE] + columns * self.model.column_spacing)
+
     def ice_thickness_at(self, x):
         """Thickness under world x as the EM sensor measures it: snow + ice (m).
 

@@ -139,14 +139,16 @@ def floes(sim, ns):
     """MarkerArray in ``odom``: DELETEALL, one CUBE per live floe (id = floe id), plate, hull.
 
     Floes are length x ship breadth x thickness; the intact plate is drawn
-    over ``sim.plate_window`` ahead of its edge, floating at equilibrium.
+    from its edge to the far end of the crushed seat's window
+    (``sim.plate_window`` long, rolled on with a bow that crushes on),
+    floating at equilibrium.
     """
     breadth = sim.scenario.ship.breadth
     markers = [Marker(header=header(ns), action=Marker.DELETEALL)]
     markers += [_cube('floes', f.id, ns, f.x, f.z, f.angle, f.length, breadth, f.thickness,
                       FLOE_COLOUR) for f in sim.floes()]
     h = sim.plate_thickness
-    length = sim.scenario.sim.plate_window
+    length = sim.seat_window_end - sim.plate_edge
     ice = sim.scenario.ice
     top = freeboard(h, ice.density, sim.scenario.water.density, snow_load(ice))
     markers.append(_cube('plate', 0, ns, sim.plate_edge + 0.5 * length, top - 0.5 * h, 0.0,
