@@ -65,7 +65,8 @@ def add_arguments(parser):
     parser.add_argument('--snow-fraction', type=float, metavar='F',
                         help='share of each EM reading (snow + ice) that is snow, 0 <= F < 1 '
                              '(default: the snow is ice.snow_thickness if the command line '
-                             'or your --config file sets it, else for the '
+                             'or your --config file sets it (a copy of the default file '
+                             'does: 0), else for the '
                              "extended model Table 3's 0.5 m of compacted snow, calibrated, "
                              'for the paper model none: all ice, as the paper; docs/model.md, '
                              '"Snow"; 0, or --set ice.snow_thickness=0: bare ice)')
