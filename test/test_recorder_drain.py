@@ -5,10 +5,12 @@ import signal
 import time
 
 import pytest
+from rclpy.duration import Duration
 from ros_helpers import Probe, start_node, stop_node
 from std_msgs.msg import Float64
 
 from ramming_sim.logs.bag_reader import Bag
+from ramming_sim.nodes.recorder_node import DRAIN_QUIET
 from ramming_sim.ros.topics import Qos
 
 pytestmark = pytest.mark.ros
@@ -20,13 +22,15 @@ HELD = 0.5
 
 
 def _record_burst(ros_env, tmp_path, held, publish_after, topic='/thrust_cmd',
-                  depth=4 * BURST):
+                  depth=4 * BURST, leave=False):
     """Publish BURST ``topic`` messages, SIGINT the recorder; its bag's values and its log.
 
     ``held``: the recorder is stopped (SIGSTOP) over the burst and resumed as
     the signal comes, so the whole burst is still to be taken then.
     ``publish_after``: the publisher goes on after the signal, as a running sim
     does; otherwise it is silent, as a held or dead sim is.
+    ``leave``: the publisher, once the recorder has acknowledged the burst, is
+    destroyed before the signal, as a sim that was stopped first is.
     """
     bag, log = tmp_path / 'run', tmp_path / 'recorder.log'
     recorder = start_node('recorder', ['--ros-args', '-p', f'output:={bag}',
@@ -46,6 +50,10 @@ def _record_burst(ros_env, tmp_path, held, publish_after, topic='/thrust_cmd',
         if held:
             time.sleep(HELD)
             recorder.send_signal(signal.SIGCONT)
+        if leave:
+            assert publisher.wait_for_all_acked(Duration(seconds=60.0))
+            probe.node.destroy_publisher(publisher)
+            probe.spin_for(1.0)             # the recorder's graph without the writer
         recorder.send_signal(signal.SIGINT)
         k, end = BURST, time.monotonic() + 60.0
         while recorder.poll() is None and time.monotonic() < end:
@@ -83,6 +91,20 @@ def test_a_held_recorder_waits_for_the_burst_its_transport_dropped(ros_env, tmp_
     values, output = _record_burst(ros_env, tmp_path, held=True, publish_after=False)
     assert values == [float(k) for k in range(BURST)]
     assert 'lost before they reached the recorder' not in output
+
+
+def test_a_topic_whose_writer_left_is_taken_without_waiting_for_quiet(ros_env, tmp_path):
+    """The publisher leaves after its burst is acknowledged, then the recorder is stopped.
+
+    No writer is left to send or repeat a sample, so the recorder takes what
+    its queue holds and finishes: the drain it logs is shorter than the quiet
+    a topic with a writer gets (DRAIN_QUIET), and the bag holds the burst.
+    """
+    values, output = _record_burst(ros_env, tmp_path, held=False, publish_after=False,
+                                   leave=True)
+    assert values == [float(k) for k in range(BURST)]
+    took = float(re.search(r'SIGINT: took it in ([0-9.]+) s', output)[1])
+    assert took < DRAIN_QUIET, output
 
 
 #: the held recorder's subscription depth in the loss test: far less than the burst

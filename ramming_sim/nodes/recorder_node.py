@@ -23,7 +23,10 @@ GRAPH_PERIOD = 0.5          # s wall, how often topics of unknown type are looke
 #: until the writer's periodic heartbeat (Fast DDS: every 3 s) has it sent again, so the
 #: quiet must outlast one heartbeat. At 0.5 s a recorder starved by a second test worker
 #: lost the last 4 simulated s of /pitch and 17 s of /thrust of a CI demo
-#: (test_recorder_drain.py: 5 of a 20 000-message burst at 0.5 s, every one at 3.5 s)
+#: (test_recorder_drain.py: 5 of a 20 000-message burst at 0.5 s, every one at 3.5 s).
+#: A topic without a writer is done as soon as a spin finds nothing left to take: no
+#: writer can send or repeat a sample, and one that left cleanly (the sim waits for
+#: every reader's acknowledgement before it exits) left nothing on the way.
 DRAIN_QUIET = 3.5
 DRAIN_LIMIT = 10.0
 
@@ -79,9 +82,11 @@ def record(node, stop):
                 recorder.release_held()
                 next_graph = time.monotonic() + GRAPH_PERIOD
         node.get_logger().info(f'{stop.signal_name}: taking what was published before it '
-                               f'(until every topic is past it or quiet {DRAIN_QUIET:g} s, '
-                               f'at most {DRAIN_LIMIT:g} s), then finishing the bag')
-        drain(executor, recorder, time.time_ns())
+                               f'(until every topic is past it, without a writer or quiet '
+                               f'{DRAIN_QUIET:g} s, at most {DRAIN_LIMIT:g} s), then '
+                               'finishing the bag')
+        took = drain(executor, recorder, time.time_ns())
+        node.get_logger().info(f'{stop.signal_name}: took it in {took:.2f} s')
     except BagWriteError as error:
         return refuse(NODE_NAME, error)
     finally:
@@ -102,19 +107,23 @@ def drain(executor, recorder, stopped_ns):
     thousands of messages of a burst). What was published after the stop is
     taken but not written, so every topic of the bag ends at the same instant:
     a burst of odom taken past the stop once left the pitch 3 messages short
-    of it in a CI run.
+    of it in a CI run. Returns the seconds it took.
     """
     recorder.cut_ns = stopped_ns
     start = time.monotonic()
     busy = []
     while time.monotonic() < start + DRAIN_LIMIT:
+        before = recorder.received
         executor.spin_once(timeout_sec=SPIN_TIMEOUT / 5)
         now = time.monotonic()
+        idle = recorder.received == before
         busy = [topic for topic in sorted(recorder.subscriptions)
                 if recorder.last_source.get(topic, 0) <= stopped_ns
-                and now - max(recorder.last_taken.get(topic, start), start) <= DRAIN_QUIET]
+                and now - max(recorder.last_taken.get(topic, start), start) <= DRAIN_QUIET
+                and not (idle and recorder.node.count_publishers(topic) == 0)]
         if not busy:
-            return
+            return now - start
     recorder.node.get_logger().warning(
         f'still taking messages published before the stop after {DRAIN_LIMIT:g} s: '
         f'the bag may lack the end of {", ".join(busy)}')
+    return time.monotonic() - start

@@ -80,6 +80,7 @@ class Recording:
         self.count = 0              # messages written
         self.last_source = {}       # topic: source timestamp (ns, wall) of its last message
         self.last_taken = {}        # topic: when its last message was taken (s, monotonic)
+        self.received = 0           # messages taken, written or not
         self.scenario_done = False
         self._client = None
         self._scenario_future = None
@@ -116,6 +117,7 @@ class Recording:
         source = info['source_timestamp']
         self._count_lost(topic, info.get('publication_sequence_number'), source)
         self.last_source[topic], self.last_taken[topic] = source, wall * 1e-9
+        self.received += 1
         # after the stop, the time base still dates the unstamped messages held before it
         before_cut = self.cut_ns is None or source <= self.cut_ns
         stamp = stamp_of(data) if stamped else None
