@@ -84,10 +84,10 @@ def protocol_base(base, model, snow_fraction=None, snow_set=False):
 
     Where neither ``snow_fraction`` nor the scenario's ``ice.snow_thickness``
     gives the snow (``snow_set``: the command line or the user's own scenario
-    file set it, 0 included), the
-    extended model takes :data:`TABLE3_SNOW` off each EM reading; the paper
-    model none (it took the reading as ice). ``--snow-fraction 0`` or
-    ``--set ice.snow_thickness=0`` runs the extended model on bare ice.
+    file set it, 0 included), the extended model takes :data:`TABLE3_SNOW` off
+    each EM reading; the paper model none (it took the reading as ice).
+    ``--snow-fraction 0`` or ``--set ice.snow_thickness=0`` runs the extended
+    model on bare ice.
     """
     if (model == 'extended' and snow_fraction is None and not snow_set
             and base.ice.snow_thickness == 0.0):

@@ -24,11 +24,14 @@ GRAPH_PERIOD = 0.5          # s wall, how often topics of unknown type are looke
 #: quiet must outlast one heartbeat. At 0.5 s a recorder starved by a second test worker
 #: lost the last 4 simulated s of /pitch and 17 s of /thrust of a CI demo
 #: (test_recorder_drain.py: 5 of a 20 000-message burst at 0.5 s, every one at 3.5 s).
-#: A topic without a writer is done as soon as a spin finds nothing left to take: no
+#: A topic without a writer is done as soon as spins find nothing left to take: no
 #: writer can send or repeat a sample, and one that left cleanly (the sim waits for
 #: every reader's acknowledgement before it exits) left nothing on the way.
 DRAIN_QUIET = 3.5
 DRAIN_LIMIT = 10.0
+#: spins in a row that took no message before a topic without a writer is done: one
+#: spin may have served something else (a parameter service) with messages still queued
+IDLE_SPINS = 3
 
 
 def settings(namespace='/'):
@@ -111,16 +114,16 @@ def drain(executor, recorder, stopped_ns):
     """
     recorder.cut_ns = stopped_ns
     start = time.monotonic()
-    busy = []
+    busy, idle = [], 0
     while time.monotonic() < start + DRAIN_LIMIT:
         before = recorder.received
         executor.spin_once(timeout_sec=SPIN_TIMEOUT / 5)
         now = time.monotonic()
-        idle = recorder.received == before
+        idle = idle + 1 if recorder.received == before else 0
         busy = [topic for topic in sorted(recorder.subscriptions)
                 if recorder.last_source.get(topic, 0) <= stopped_ns
                 and now - max(recorder.last_taken.get(topic, start), start) <= DRAIN_QUIET
-                and not (idle and recorder.node.count_publishers(topic) == 0)]
+                and not (idle >= IDLE_SPINS and recorder.node.count_publishers(topic) == 0)]
         if not busy:
             return now - start
     recorder.node.get_logger().warning(
