@@ -5,10 +5,10 @@ snow, the same draws as ``validate --model extended --bands LOW --samples N
 --seed S``), the second ram of each is run sample by sample and, over its
 last 10 s, the plate's load (the vertical force the ship feels from it) is
 divided by its capacity (the wedge law times the rate factor, Eq. 4's
-stage): the median of that ratio says how much weaker the plate would have
-to be for the stopped bow to break it. Prints one row per ram (sorted by
-penetration) and the quartiles of the median ratio. The figures are in
-docs/model.md, "Known limits".
+stage) where the bow bears on it: the median of that ratio says how much
+weaker the plate would have to be for the stopped bow to break it. Prints
+one row per ram (sorted by penetration) and the quartiles of the median
+ratio. The figures are in docs/model.md, "Known limits".
 
     .venv/bin/python scripts/stalled_plate_study.py [--band 3.0] [--samples 40] [--seed 0]
 """
@@ -44,11 +44,13 @@ def stalled_ratios(ram):
             break
         if kind == SAMPLE:
             out = sim.data.out
-            capacity = out[OUT_CAPACITY]
-            samples.append((sim.time, out[OUT_PLATE_LOAD] / capacity if capacity > 0 else 0.0))
-    times, ratios = np.array(samples).T
-    tail = ratios[times > times[-1] - TAIL]
-    return result.penetration, result.floes_broken, float(np.median(tail)), float(tail.max())
+            samples.append((sim.time, out[OUT_PLATE_LOAD], out[OUT_CAPACITY]))
+    times, loads, capacities = np.array(samples).T
+    # the capacity is taken where the bow bears on the plate (a few per cent of the tail
+    # samples it does not)
+    loaded = (times > times[-1] - TAIL) & (capacities > 0.0)
+    ratios = loads[loaded] / capacities[loaded]
+    return result.penetration, result.floes_broken, float(np.median(ratios)), float(ratios.max())
 
 
 def main():
