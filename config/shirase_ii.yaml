@@ -32,7 +32,8 @@
       youngs_modulus: 3.0e+8      # Pa (Table 2)
       flexural_strength: 5.0e+5     # Pa (Table 2)
       compressive_strength: 7.0e+5  # Pa (Table 2)
-      friction: 0.1                # (Table 2)
+      friction: 0.1                # ship-ice (Table 2)
+      ice_friction: 0.1            # ice-ice: floe-floe, floe-plate (Table 2's one coefficient)
       restitution: 0.7             # (Table 2)
       drag_coefficient: 0.5        # Eq. 7
       cusp_speed_coefficient: -0.14   # s/m, C_v of the wedge's cusp (Su et al. 2010), extended model

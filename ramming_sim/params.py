@@ -128,8 +128,13 @@ class IceParams(_Validated):
     youngs_modulus: float = _p(300.0e6, 0.0, 1.0e11, 'Pa', "Young's modulus E")
     flexural_strength: float = _p(0.5e6, 0.0, 1.0e8, 'Pa', 'flexural strength sigma_f')
     compressive_strength: float = _p(0.7e6, 0.0, 1.0e9, 'Pa', 'compressive strength sigma_c')
-    friction: float = _p(0.1, 0.0, 1.0, '1', 'ship-ice and ice-ice friction coefficient f_i',
+    friction: float = _p(0.1, 0.0, 1.0, '1', 'ship-ice friction coefficient f_i (Eq. 3)',
                          low_open=False)
+    ice_friction: float = _p(0.1, 0.0, 1.0, '1',
+                             'ice-ice friction coefficient (floe on floe, floe on plate): '
+                             "Table 2's 0.1, the paper's one coefficient; sea ice on sea ice "
+                             '0.05-0.5 (Sukhorukov & Loset 2013)',
+                             low_open=False)
     restitution: float = _p(0.7, 0.0, 1.0, '1', 'coefficient of restitution epsilon (Eq. 6)',
                             low_open=False)
     drag_coefficient: float = _p(0.5, 0.0, 10.0, '1', 'floe drag coefficient C_D (Eq. 7)',

@@ -1,6 +1,8 @@
 """Eq. 6: an impulse between two free bodies conserves momentum and gives restitution.
 
-Also with a ship whose added masses make its inertia differ in x and z.
+Also with a ship whose added masses make its inertia differ in x and z, and
+friction: the ship-ice coefficient on the hull's contacts, the ice-ice one
+between floes.
 """
 
 import numpy as np
@@ -12,8 +14,9 @@ from ramming_sim.core.model import SHIP
 from ramming_sim.params import Scenario
 
 
-def _two_floes(friction):
-    sim = Simulator(Scenario().with_values({'ice.friction': friction}))
+def _two_floes(friction, hull_friction=0.1):
+    sim = Simulator(Scenario().with_values({'ice.ice_friction': friction,
+                                            'ice.friction': hull_friction}))
     sim.data.alive[SHIP] = False
     a = sim.add_floe(0.0, -50.0, 10.0, 3.0, angle=0.2)
     b = sim.add_floe(9.0, -51.0, 6.0, 2.0, angle=-0.4)
@@ -27,10 +30,11 @@ def _two_floes(friction):
     return sim, (a, b), np.array([4.6, -50.4]), n
 
 
-def _ship_and_floe(friction):
+def _ship_and_floe(friction, ice_friction=0.1):
     """A floe (body 1) against the ship's hull (body 0), the ship with its added masses."""
     sim = Simulator(Scenario().with_values({
-        'ice.friction': friction, 'ship.surge_added_mass': 0.05,
+        'ice.friction': friction, 'ice.ice_friction': ice_friction,
+        'ship.surge_added_mass': 0.05,
         'ship.heave_added_mass': 0.9, 'ship.pitch_added_inertia': 0.7}))
     sim.place_ship_for_ram(speed=3.0, gap=20.0)
     sim.add_floe(sim.bow_x + 2.0, -1.0, 10.0, 3.0, angle=0.1)
@@ -101,3 +105,46 @@ def test_impulse_on_a_ship_with_added_masses_gives_the_coefficient_of_restitutio
     resolve_contacts(sim.model, sim.data)
     assert _normal_relative_speed(sim.data, p, n, (1, 0)) == pytest.approx(-0.7 * v_before,
                                                                          rel=1e-9)
+
+
+
+def _friction_ratio(d, n, before, body=1):
+    """Tangential over normal impulse on ``body``, from its change of momentum."""
+    impulse = (d.v[body, :2] - before[body, :2]) / d.inv_mass[body]
+    return abs(impulse @ np.array([-n[1], n[0]])) / (impulse @ n)
+
+
+def _still_sliding(d, p, n, before, bodies):
+    """True when the contact slides after the impulses the way it slid before them.
+
+    Only then is the friction at Coulomb's limit rather than holding the bodies.
+    """
+    t = np.array([-n[1], n[0]])
+    after = _normal_relative_speed(d, p, t, bodies)
+    v = d.v.copy()
+    d.v[:] = before
+    slid = _normal_relative_speed(d, p, t, bodies)
+    d.v[:] = v
+    return after * slid > 0.0
+
+
+@pytest.mark.parametrize('ice_ice, ship_ice', [(0.2, 0.5), (0.05, 0.3)])
+def test_floes_slide_on_each_other_with_the_ice_ice_friction(ice_ice, ship_ice):
+    """Two floes sliding past each other: |J_t| = ice.ice_friction J_n, whatever ice.friction."""
+    sim, _, p, n = _two_floes(ice_ice, hull_friction=ship_ice)
+    d = sim.data
+    before = d.v.copy()
+    resolve_contacts(sim.model, d)
+    assert _still_sliding(d, p, n, before, (1, 2))
+    assert _friction_ratio(d, n, before) == pytest.approx(ice_ice, rel=1e-9)
+
+
+@pytest.mark.parametrize('ship_ice, ice_ice', [(0.3, 0.05), (0.05, 0.3)])
+def test_a_floe_slides_on_the_hull_with_the_ship_ice_friction(ship_ice, ice_ice):
+    """A floe sliding along the hull: |J_t| = ice.friction J_n, whatever ice.ice_friction."""
+    sim, p, n = _ship_and_floe(ship_ice, ice_ice)
+    d = sim.data
+    before = d.v.copy()
+    resolve_contacts(sim.model, d)
+    assert _still_sliding(d, p, n, before, (1, 0))
+    assert _friction_ratio(d, n, before) == pytest.approx(ship_ice, rel=1e-9)

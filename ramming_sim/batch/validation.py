@@ -112,7 +112,8 @@ PROPERTY_SPREADS = (
     Spread('ice.friction', 'half_range', 0.05,
            'Frederking & Barker (2002), Friction of sea ice on steel for condition of '
            'varying speeds, ISOPE: kinetic friction of sea ice on painted steel 0.05-0.15 '
-           "(the paper's 0.1 +- 0.05), wet and clean to snow-covered and dry"),
+           "(the paper's 0.1 +- 0.05), wet and clean to snow-covered and dry; the ship-ice "
+           'friction only: ice on ice (ice.ice_friction) is not what they measured'),
 )
 
 

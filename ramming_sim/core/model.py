@@ -154,7 +154,7 @@ def build_model(scenario):
         plate_flexure=ice.plate_flexure, edge_compliance=table_for(ice.plate_flexure),
         stop_at_break=0.0,
         ice_density=ice.density, compressive_strength=ice.compressive_strength,
-        friction=ice.friction,
+        friction=ice.ice_friction,
         hull_friction=(1.0 - ice.wet_fraction) * ice.friction
         + ice.wet_fraction * ice.wet_friction,
         snow_depth=ice.snow_thickness,
