@@ -169,3 +169,12 @@ def test_garbage_is_a_clear_error(tmp_path):
         Bag(str(path))
     with pytest.raises(BagError, match='no such bag'):
         Bag(str(tmp_path / 'missing'))
+
+
+def test_a_record_from_before_the_ice_ice_friction_gives_it_the_friction_the_run_used():
+    """Until ``ice.ice_friction`` existed, ``ice.friction`` was the ice-ice friction too."""
+    older = {n: repr(v) for n, v in SCENARIO.with_values({'ice.friction': 0.3}).flat().items()
+             if n != 'ice.ice_friction'}
+    assert scenario_from_record(older).ice.ice_friction == 0.3
+    newer = dict(older, **{'ice.ice_friction': '0.2'})
+    assert scenario_from_record(newer).ice.ice_friction == 0.2

@@ -51,9 +51,22 @@ def profile_from_record(record):
                                                      [p[1] for p in points])
 
 
+#: a parameter that an older record lacks: {its name: the parameter it was then}
+#: (until 2026-12-18 ``ice.friction`` was the ice-ice friction too)
+FORMERLY = {'ice.ice_friction': 'ice.friction'}
+
+
 def scenario_from_record(record):
-    """The :class:`Scenario` of a scenario record (unknown keys ignored)."""
-    return Scenario().with_values({n: float(record[n]) for n in names() if n in record})
+    """The :class:`Scenario` of a scenario record (unknown keys ignored).
+
+    A record written before a parameter was parted from another
+    (:data:`FORMERLY`) gives it the value the run used: the other's.
+    """
+    values = {n: float(record[n]) for n in names() if n in record}
+    for name, former in FORMERLY.items():
+        if name not in values and former in values:
+            values[name] = values[former]
+    return Scenario().with_values(values)
 
 
 def hull_from_record(record):
