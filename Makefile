@@ -41,11 +41,11 @@ test: venv
 # The pure tiers: core, params, logs and CLI tests that start no ROS process and run
 # no long campaign (markers `ros` and `slow`, pyproject.toml).
 test-fast: venv
-	$(VENV)/bin/ruff check ramming_sim test bench
+	$(VENV)/bin/ruff check ramming_sim test bench scripts
 	$(VENV)/bin/python -m pytest -q -n 2 --dist loadfile -m 'not ros and not slow' test
 
 lint: venv
-	$(VENV)/bin/ruff check ramming_sim test bench
+	$(VENV)/bin/ruff check ramming_sim test bench scripts
 
 bench: venv
 	$(VENV)/bin/python bench/bench_ram.py

@@ -12,5 +12,5 @@ ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE
 echo "run_tests: ROS_DOMAIN_ID=$ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST"
 
-.venv/bin/ruff check ramming_sim test bench
+.venv/bin/ruff check ramming_sim test bench scripts
 .venv/bin/python -m pytest -q -n 2 --dist loadfile --durations=30 test

@@ -4,7 +4,7 @@ from core_helpers import open_water_simulator
 import numpy as np
 import pytest
 
-from ramming_sim.core import freeboard
+from ramming_sim.core import Simulator, freeboard
 
 LENGTH, THICKNESS = 20.0, 4.0
 
@@ -48,3 +48,22 @@ def test_drag_alone_decelerates_as_the_quadratic_law_says():
     k = 0.5 * 0.5 * 1010.0 * immersed_height
     expected = v0 / (1.0 + k * v0 * seconds / mass)
     assert sim.floes()[0].vx == pytest.approx(expected, rel=0.01)
+
+
+def test_floe_ids_go_on_across_a_reset_and_into_a_simulator_that_replaces_it():
+    """A viewer keys markers on floe ids: none may come again after ``~/reset``.
+
+    The sim node resets its simulator, or replaces it with one built from
+    changed parameters, which starts counting where the old one stopped.
+    """
+    def born(sim):
+        sim.add_floe(sim.bow_x + 60.0, 0.0, LENGTH, THICKNESS)
+        return sim.floes()[-1].id
+
+    sim = open_water_simulator()
+    assert [born(sim), born(sim)] == [1, 2]
+    sim.reset()
+    assert sim.floes() == [] and born(sim) == 3
+    replaced = Simulator(sim.scenario.with_values({'ice.thickness': 3.0}), None,
+                         sim.next_floe_id)
+    assert born(replaced) == 4

@@ -105,15 +105,18 @@ class Sample(NamedTuple):
 class Simulator:
     """A ship, a plate and its floes, stepped at a fixed dt."""
 
-    def __init__(self, scenario, profile=None):
+    def __init__(self, scenario, profile=None, first_floe_id=1):
         """``profile``: a :class:`~ramming_sim.core.profile.ThicknessProfile` of the ice
         along the track, which replaces ``ice.thickness``; else ``ice.thickness_sd`` > 0
-        varies the thickness at random about it (:mod:`~ramming_sim.core.profile`)."""
+        varies the thickness at random about it (:mod:`~ramming_sim.core.profile`).
+        ``first_floe_id``: the id of the first floe born (a simulator that replaces
+        another goes on from its :attr:`next_floe_id`, so no id is reused)."""
         self.scenario = scenario
         self.model, self.hull = build_model(scenario)
         self.profile = profile
         self._vary(scenario.ice)
         self.data = new_data(scenario, self.model)
+        self.data.next_id[0] = first_floe_id
         self._lay_plate()
         self._run_steps = self._run_samples = None
         self._mean = np.zeros(N_OUT)
@@ -204,12 +207,17 @@ class Simulator:
 
         Floe ids keep counting, so that a viewer never sees an id reused.
         """
-        next_id = int(self.data.next_id[0])
+        next_id = self.next_floe_id
         self.data = new_data(self.scenario, self.model)
         self._vary(self.scenario.ice)
         self._lay_plate()
         self.data.next_id[0] = next_id
         self.place_ship_for_ram()
+
+    @property
+    def next_floe_id(self):
+        """The id the next floe born gets (ids count up and are never reused)."""
+        return int(self.data.next_id[0])
 
     def set_ice(self, ice):
         """Ice parameters for ice not yet reached: they apply from the next crack on."""

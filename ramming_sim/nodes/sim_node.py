@@ -230,7 +230,7 @@ class SimNode(CheckedParameters, Node):
 
     def _on_reset(self, request, response):
         if self.pending != self.sim.scenario:
-            self.sim = Simulator(self.pending, self.profile)
+            self.sim = Simulator(self.pending, self.profile, self.sim.next_floe_id)
         else:
             self.sim.reset()
         self.fault = ''
