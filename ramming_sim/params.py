@@ -118,6 +118,30 @@ class ShipParams(_Validated):
                                     "of the ship's (0 = none, the paper; 0.7 by Lamb's spheroid)",
                                     low_open=False)
 
+    def __post_init__(self):
+        """Each field in its range, then the hull profile they draw must be a hull.
+
+        The deck above the waterline, the stem's knuckle below the deck (else
+        the upper bow has no length) and a flat keel between the aft run and
+        the forefoot (:func:`~ramming_sim.core.hull.profile_vertices`).
+        """
+        super().__post_init__()
+        deck = self.depth - self.design_draft
+        if deck <= 0.0:
+            raise ParameterError(f'ship.depth = {self.depth:g} m must exceed ship.design_draft '
+                                 f'= {self.design_draft:g} m, or the deck is under water')
+        if self.stem_knuckle_height >= deck:
+            raise ParameterError(f'ship.stem_knuckle_height = {self.stem_knuckle_height:g} m '
+                                 f'must be below the deck, ship.depth - ship.design_draft = '
+                                 f'{deck:g} m above the waterline')
+        forefoot = self.length_waterline - self.design_draft / math.tan(
+            math.radians(self.stem_angle_deg))
+        if forefoot <= self.stern_run_length:
+            raise ParameterError(
+                f'ship.stern_run_length = {self.stern_run_length:g} m must be shorter than '
+                f'where the stem meets the keel, {forefoot:g} m from the stern (ship.'
+                'length_waterline, ship.design_draft and ship.stem_angle_deg): no flat keel')
+
 @dataclass(frozen=True)
 class IceParams(_Validated):
     """Plate ice and its mechanical properties (Table 2)."""
@@ -256,6 +280,14 @@ class Scenario:
             raise ParameterError(
                 f'ice.density = {self.ice.density:g} must be below water.density = '
                 f'{self.water.density:g} kg/m^3, or the ice does not float')
+        deck = self.ship.depth - self.ship.design_draft
+        top = self.ice.thickness * (1.0 - self.ice.density / self.water.density)
+        if top + self.ice.snow_thickness >= deck:
+            raise ParameterError(
+                f'ice.thickness = {self.ice.thickness:g} m (its freeboard {top:.3g} m) and '
+                f'ice.snow_thickness = {self.ice.snow_thickness:g} m reach above the deck, '
+                f'{deck:g} m above the waterline (ship.depth - ship.design_draft): the hull '
+                'cannot meet such ice')
 
     def flat(self):
         """All parameters as ``{'group.field': value}``."""

@@ -101,3 +101,32 @@ def test_profile_csv_in_both_layouts(tmp_path):
     bad.write_text('x [m],thickness\n0,3\n')
     with pytest.raises(ProfileFormatError, match='header'):
         read_thickness_profile(bad)
+
+
+def test_set_ice_lays_the_plates_own_ice_beyond_the_next_crack_and_keeps_the_models():
+    """The sim node applies ``ice.*`` at run time through :meth:`Simulator.set_ice`.
+
+    The plate's own parameters (thickness, strength, modulus) go into the ice
+    beyond the next crack; the model's constants (crushing strength, friction,
+    density: what the plate being crushed and the floes afloat are made of)
+    keep the simulator's values until a new simulator is built (``~/reset``).
+    """
+    from dataclasses import replace
+
+    from ramming_sim.core import freeboard
+    from ramming_sim.core.model import PLATE_BEARING, PLATE_THICKNESS, PLATE_TOP
+    sim = Simulator(Scenario())
+    before = (sim.model.compressive_strength, sim.model.hull_friction, sim.model.ice_density)
+    plate = sim.data.plate.copy()
+    thicker = replace(sim.scenario.ice, thickness=5.5, flexural_strength=0.6e6,
+                      compressive_strength=7.0e6, friction=0.5, density=900.0)
+    sim.set_ice(thicker)
+    assert sim.data.next_plate[PLATE_THICKNESS] == 5.5
+    # it floats as ice of the model's density, of which its floes will be made
+    assert sim.data.next_plate[PLATE_TOP] == freeboard(5.5, 916.0, 1010.0, 0.0)
+    assert sim.data.next_plate[PLATE_BEARING] > plate[PLATE_BEARING] * (5.5 / 4.5) ** 2
+    np.testing.assert_array_equal(sim.data.plate, plate)
+    assert (sim.model.compressive_strength, sim.model.hull_friction,
+            sim.model.ice_density) == before
+    rebuilt = Simulator(replace(sim.scenario, ice=thicker))
+    assert rebuilt.model.compressive_strength == 7.0e6 and rebuilt.model.hull_friction == 0.5

@@ -37,6 +37,32 @@ def test_ice_must_be_lighter_than_water():
         Scenario().with_values({'ice.density': 1020.0})
 
 
+@pytest.mark.parametrize('values, named', [
+    ({'ship.depth': 9.0}, 'ship.depth = 9 m must exceed ship.design_draft'),
+    ({'ship.stem_knuckle_height': 7.0}, 'ship.stem_knuckle_height = 7 m must be below the deck'),
+    ({'ship.stern_run_length': 100.0}, 'ship.stern_run_length = 100 m must be shorter'),
+    ({'ship.length_waterline': 40.0, 'ship.stem_angle_deg': 10.0}, 'no flat keel'),
+    ({'ship.depth': 11.0, 'ship.stem_knuckle_height': 1.0, 'ice.thickness': 20.0},
+     'ice.thickness = 20 m .* reach above the deck'),
+    ({'ship.depth': 12.0, 'ship.stem_knuckle_height': 1.0, 'ice.snow_thickness': 3.0},
+     'ice.snow_thickness = 3 m reach above the deck'),
+])
+def test_a_hull_that_is_no_hull_is_refused_naming_its_fields(values, named):
+    """Values each in range that together draw no hull, or ice above the deck.
+
+    The core would divide by a segment of no length, or place the ship at an
+    infinite x: the parameters refuse them instead, with the fields named.
+    """
+    with pytest.raises(ParameterError, match=named):
+        Scenario().with_values(values)
+
+
+def test_a_knuckle_just_below_the_deck_still_draws_the_hull():
+    from ramming_sim.core import Simulator
+    sim = Simulator(Scenario().with_values({'ship.stem_knuckle_height': 6.7}))
+    assert sim.advance(20, 0.0) == [] and sim.ship_pose[0] < 0.0
+
+
 def test_model_preset_from_flag_or_file_and_explicit_values_win(tmp_path):
     node_settings = set(read_parameters(DEFAULT_FILE)) - set(names())
     for name, values in PRESETS.items():

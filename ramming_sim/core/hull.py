@@ -66,10 +66,8 @@ def profile_vertices(ship):
     draft, length = ship.design_draft, ship.length_waterline
     deck = ship.depth - draft
     tan_stem = math.tan(math.radians(ship.stem_angle_deg))
-    knuckle = min(ship.stem_knuckle_height, deck)
+    knuckle = ship.stem_knuckle_height     # below the deck, a flat keel: ShipParams checks
     forefoot_x = length - draft / tan_stem
-    if forefoot_x <= ship.stern_run_length:
-        raise ValueError('ship.stern_run_length and ship.stem_angle_deg leave no flat keel')
     knuckle_x = length + knuckle / tan_stem
     bow_top_x = knuckle_x + (deck - knuckle) / math.tan(math.radians(UPPER_BOW_ANGLE_DEG))
     return np.array([

@@ -47,6 +47,11 @@ from .samples import REC_FLOES, REC_OUT, run_samples
 from .seat import window_column
 from .step import UNSTABLE, run_steps
 
+#: the ice parameters an intact plate carries itself (its row: thickness, freeboard, bearing
+#: capacity, breaking length; and the along-track variation): :meth:`Simulator.set_ice`
+#: applies these to the ice beyond the next crack
+PLATE_ICE = ('thickness', 'flexural_strength', 'youngs_modulus', 'edge_capacity_coefficient',
+             'thickness_sd', 'thickness_correlation_length', 'thickness_seed')
 #: the output columns (x, z, moment) of the contact and the friction load
 _CONTACT = slice(OUT_CONTACT_X, OUT_CONTACT_M + 1)
 _FRICTION = slice(OUT_FRICTION_X, OUT_FRICTION_M + 1)
@@ -220,8 +225,14 @@ class Simulator:
         return int(self.data.next_id[0])
 
     def set_ice(self, ice):
-        """Ice parameters for ice not yet reached: they apply from the next crack on."""
-        self._vary(ice)
+        """The plate's own ice parameters (:data:`PLATE_ICE`) of ``ice``, from the next crack on.
+
+        The other ice parameters (density, crushing strength, frictions,
+        restitution, drag, rate effect, cusp, flexure, snow) are constants of
+        the model: the floes afloat and the plate being crushed are made of
+        them, so they keep the values this simulator was built with.
+        """
+        self._vary(replace(self.scenario.ice, **{name: getattr(ice, name) for name in PLATE_ICE}))
         self._lay_next_plate()
 
     def _hull_x_at_height(self, z):

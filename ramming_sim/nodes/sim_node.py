@@ -23,6 +23,7 @@ from std_srvs.srv import SetBool, Trigger
 
 from ..conventions import per_metre
 from ..core import NumericalInstabilityError, Simulator
+from ..core.simulator import PLATE_ICE
 from ..node_settings import PROFILE, PROFILE_POINTS
 from ..params import ParameterError
 from ..ros import messages
@@ -278,18 +279,20 @@ class SimNode(CheckedParameters, Node):
         return SetParametersResult(successful=False, reason=reason)
 
     def _apply(self, parameters):
-        """ice.* now (ice not yet reached), publish settings now, the rest at ~/reset."""
+        """The plate's ice.* now (for ice not yet reached), publish settings now, the rest
+        at ~/reset (:data:`~ramming_sim.core.simulator.PLATE_ICE`)."""
         changed = [p.name for p in parameters if p.name in self.values]
         self.values.update({p.name: p.value for p in parameters if p.name in self.values})
         self.pending = validate(self.values)
-        if any(name.startswith('ice.') for name in changed):
+        if any(name.startswith('ice.') and name[4:] in PLATE_ICE for name in changed):
             self.sim.set_ice(self.pending.ice)
         if 'publish_rate' in changed:
             self._new_epoch(self.now_ns)
         if 'sim.real_time_factor' in changed:
             self.pacer.restart(self.values['sim.real_time_factor'], time.monotonic(),
                                self.now_ns)
-        later = [n for n in changed if n.split('.')[0] in ('ship', 'water', 'sim')
-                 and n != 'sim.real_time_factor']
+        later = [n for n in changed if (n.split('.')[0] in ('ship', 'water', 'sim')
+                                        and n != 'sim.real_time_factor')
+                 or (n.startswith('ice.') and n[4:] not in PLATE_ICE)]
         if later:
             self.get_logger().info(f'{", ".join(later)} will apply at the next ~/reset')
