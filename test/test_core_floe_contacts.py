@@ -77,13 +77,16 @@ def _expected_contacts(sim, world_hull):
         found.append((a, SHIP, _merged(points, depth, normals)))
         column = ((points[:, 0] - edge) / m.column_spacing).astype(int)
         inside = (column >= 0) & (column < d.columns.shape[0])
-        tops = np.where(inside, d.columns[np.clip(column, 0, d.columns.shape[0] - 1)], top)
+        tops = np.where(inside, d.columns[np.clip(column, 0, d.columns.shape[0] - 1)],
+                        top + m.snow_depth)
         faces = np.column_stack([edge - points[:, 0], bottom - points[:, 1],
                                  points[:, 1] - tops])
         nearest = np.where((faces[:, 0] >= faces[:, 1]) & (faces[:, 0] >= faces[:, 2]), 0,
                            np.where(faces[:, 1] >= faces[:, 2], 1, 2))
         plate_normals = np.array([(-1.0, 0.0), (0.0, -1.0), (0.0, 1.0)])[nearest]
-        found.append((a, PLATE, _merged(points, r - faces.max(axis=1), plate_normals)))
+        # a column crushed through is open water
+        depth = np.where(tops > bottom, r - faces.max(axis=1), 0.0)
+        found.append((a, PLATE, _merged(points, depth, plate_normals)))
         for b in (b for b in live if b > a):
             pa, da, na = _against_box(d, a, b, 1.0)
             pb, db, nb = _against_box(d, b, a, -1.0)
@@ -106,10 +109,19 @@ def _scatter_floes(sim, world_hull, rng):
                      rng.uniform(-0.6, 0.6))
 
 
+#: the plates the floes are scattered about: bare and fresh; under 0.5 m of snow; with its
+#: first 12 m crushed through (open water over a seat a bow has cut)
+PLATES = ('bare', 'snow', 'seat crushed through')
+
+
+@pytest.mark.parametrize('plate', PLATES)
 @pytest.mark.parametrize('seed', range(3))
-def test_floe_contacts_are_those_of_testing_every_circle(seed):
+def test_floe_contacts_are_those_of_testing_every_circle(seed, plate):
     rng = np.random.default_rng(seed)
-    sim = Simulator(Scenario().with_values({'ice.thickness': 4.0}))
+    snow = {'ice.snow_thickness': 0.5} if plate == 'snow' else {}
+    sim = Simulator(Scenario().with_values({'ice.thickness': 4.0, **snow}))
+    if plate == 'seat crushed through':
+        sim.data.columns[:int(12.0 / sim.model.column_spacing)] = sim.data.plate[PLATE_BOTTOM]
     sim.place_ship_for_ram(speed=0.0, gap=-2.0)
     world_hull = np.empty_like(sim.model.hull)
     to_world(sim.data.q[SHIP], sim.model.hull, world_hull)

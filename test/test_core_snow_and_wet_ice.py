@@ -85,6 +85,31 @@ def test_snow_alone_is_crushed_at_the_snows_strength():
     assert (sim.data.columns >= sim.data.plate[PLATE_TOP]).all()
 
 
+@pytest.mark.parametrize('strength', [SIGMA_S, 2.0 * SIGMA_S])
+def test_the_waterline_reading_crushes_the_snow_over_the_bows_planform_at_the_snows_top(
+        strength):
+    """The stem into the snow only, each column over the bow's breadth there (3D).
+
+    With ``ship.contact_width`` 1 a column carries its force over the bow's
+    waterline breadth; in the snow that is the waterline at the snow's top,
+    which the stem reaches 0.5 / tan(theta) ahead of where it meets the ice
+    top. Its vertical force per metre of breadth is sigma_s times the planform
+    in contact over B: the sum over the crushed columns of b(u) ds, u the
+    column's distance behind the stem at the snow's top.
+    """
+    sim = _stem_at(0.5, **{'ship.contact_width': 1.0,
+                           'ice.snow_compressive_strength': strength})
+    sim.advance(1, 0.0)
+    ds, breadth = sim.model.column_spacing, sim.scenario.ship.breadth
+    entrance = breadth / math.tan(math.radians(30.0))
+    into_snow = SNOW / math.tan(THETA) - 0.5
+    u = into_snow - (np.arange(int(into_snow / ds) + 1) + 0.5) * ds
+    u = u[u > 0.0]
+    planform = (breadth * (1.0 - (1.0 - u / entrance) ** 2)).sum() * ds
+    assert sim.sample.contact[1] == pytest.approx(strength * planform / breadth, rel=0.02)
+    assert (sim.data.columns >= sim.data.plate[PLATE_TOP]).all()
+
+
 def test_under_the_snow_the_ice_is_crushed_at_the_ices_strength():
     """The stem 0.5 m into the ice at its top: ice below the top, snow above it.
 

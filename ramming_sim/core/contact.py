@@ -149,6 +149,10 @@ def crush_plate(m, q, v, plate, columns, channel, world_hull, out):
     ice_top = plate[PLATE_TOP]
     ceiling = ice_top + m.snow_depth + m.contact_tolerance + 1e-6
     front = front_at_height(world_hull, ice_top)
+    # the snow's planform in contact is the bow's waterline at the snow's top, ahead of
+    # that at the ice top by the stem's run over the snow's depth
+    front_snow = front_at_height(world_hull, ice_top + m.snow_depth) if m.snow_depth > 0.0 \
+        else front
     j = 0
     loaded = -1  # the segment whose column load is in ux ... friction_force
     ux = uz = nx = nz = crushed = fx = fz = friction_force = 0.0
@@ -183,23 +187,24 @@ def crush_plate(m, q, v, plate, columns, channel, world_hull, out):
         vx, vz = point_velocity(v, SHIP, rx, rz)
         out[OUT_TOUCHING] = 1.0
         out[OUT_PLATE_TOUCHING] = 1.0
+        # crushing goes top down, so a column whose top is still above the ice's has
+        # snow where the hull is: crushed at the snow's strength, over the snow's planform
+        in_snow = m.snow_depth > 0.0 and columns[col] > ice_top
+        bottom = width = m.breadth
         if m.contact_width > 0.0:
             width = waterline_breadth(front - x, m.breadth, m.entrance_length)
-        else:
-            width = m.breadth
-        bottom = width
-        if m.flank_crushing > 0.0 and m.contact_width > 0.0:
-            bottom = _add_flank_load(m, out, channel, col, front - x, width, rx, z_hull,
-                                     q[SHIP, 1], plate[PLATE_TOP], zbot, vx, vz)
+            bottom = width
+            if m.flank_crushing > 0.0:
+                bottom = _add_flank_load(m, out, channel, col, front - x, width, rx, z_hull,
+                                         q[SHIP, 1], plate[PLATE_TOP], zbot, vx, vz)
+            if in_snow:
+                bottom = width = waterline_breadth(front_snow - x, m.breadth,
+                                                   m.entrance_length)
         v_n = vx * nx + vz * nz
         if v_n < 0.0:
             continue
         share, share_bottom = width / m.breadth, bottom / m.breadth
-        # crushing goes top down, so a column whose top is still above the ice's has
-        # snow where the hull is: crushed at the snow's strength
-        pressure = share_bottom
-        if m.snow_depth > 0.0 and columns[col] > ice_top:
-            pressure *= m.snow_strength
+        pressure = share_bottom * m.snow_strength if in_snow else share_bottom
         out[OUT_CONTACT_WIDTH] = max(out[OUT_CONTACT_WIDTH], width)
         slide = vx * ux + vz * uz
         scale = min(abs(slide) / m.friction_speed, 1.0) * (1.0 if slide > 0.0 else -1.0)

@@ -217,12 +217,15 @@ def _against_plate(m, q, turn, circles, sides, a, r, columns, edge, offset, top,
     ``columns`` is the seat's window, ``offset`` columns past the edge; the
     ice before it is crushed through (:mod:`~ramming_sim.core.seat`).
 
-    No column top is above the plate's ``top``, so a circle farther than
-    ``r`` ahead of the edge, above the top or below the bottom cannot touch
+    ``top`` is the top of the intact plate's snow (the ice's top where there
+    is none): no column top is above it, so a circle farther than ``r``
+    ahead of the edge, above the top or below the bottom cannot touch
     (:func:`plate_distance`) and needs no column looked up. On each side's
     run of circles those that can touch are one interval
     (:func:`~ramming_sim.core.circle_runs.indices_in_box`, with a margin for
-    rounding); only these are tested, each as before.
+    rounding); only these are tested, each as before. A column crushed
+    through (its top at the bottom) is open water, as for the hull
+    (:func:`~ramming_sim.core.contact.crush_plate`): no ice to touch.
     """
     c, s = turn[a, 0], turn[a, 1]
     grow = r + 2.0 * BOX_TEST_MARGIN
@@ -243,6 +246,8 @@ def _against_plate(m, q, turn, circles, sides, a, r, columns, edge, offset, top,
                 top_here = columns[column]
             else:
                 top_here = bottom if column < 0 and offset > 0 else top
+            if top_here <= bottom:
+                continue
             dist, nx, nz = plate_distance(wx, wz, edge, top_here, bottom)
             depth = r - dist
             if depth > 0.0:
@@ -349,7 +354,8 @@ def detect_floe_contacts(m, d, world_hull, turn, buffers):
     distances: no square root a pair).
     """
     q, size, alive, columns = d.q, d.size, d.alive, d.columns
-    edge, top, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_TOP], d.plate[PLATE_BOTTOM]
+    edge, bottom = d.plate[PLATE_EDGE], d.plate[PLATE_BOTTOM]
+    top = d.plate[PLATE_TOP] + m.snow_depth     # the intact plate's surface, snow and all
     offset = int(d.plate[PLATE_WINDOW_OFFSET])
     circles, circle_radius = d.circles, d.circle_radius
     sides, contacts, n_contacts = d.circle_sides, d.contacts, d.n_contacts
