@@ -23,6 +23,7 @@ class Limit:
     unit: str
     description: str
     low_open: bool = True
+    whole: bool = False     # a count or a seed: a whole number, held as a double (ROS)
 
     def admits(self, value):
         above = value > self.low if self.low_open else value >= self.low
@@ -37,13 +38,16 @@ class Limit:
         if not math.isfinite(value) or not self.admits(value):
             raise ParameterError(f'{name} = {value!r} is outside the allowed range '
                                  f'{self.text()} {self.unit} ({self.description})')
+        if self.whole and value != math.floor(value):
+            raise ParameterError(f'{name} = {value!r} must be a whole number in '
+                                 f'{self.text()} ({self.description})')
         return value
 
 
-def _p(default, low, high, unit, description, low_open=True):
+def _p(default, low, high, unit, description, low_open=True, whole=False):
     """A dataclass field carrying its allowed range as metadata."""
     return field(default=default,
-                 metadata={'limit': Limit(low, high, unit, description, low_open)})
+                 metadata={'limit': Limit(low, high, unit, description, low_open, whole)})
 
 
 class _Validated:
@@ -182,10 +186,12 @@ class IceParams(_Validated):
     thickness_sd: float = _p(0.0, 0.0, 10.0, 'm',
                              'SD of a random along-track variation of the thickness about '
                              'ice.thickness (0 = uniform ice)', low_open=False)
-    thickness_correlation_length: float = _p(50.0, 0.0, 1.0e4, 'm',
-                                             'correlation length of that variation')
+    thickness_correlation_length: float = _p(
+        50.0, 1.0, 1.0e4, 'm', 'correlation length of that variation (the plate resolves one '
+        'thickness per floe, 5-25 m: a shorter one is the same ice, sampled ten times a '
+        'length)', low_open=False)
     thickness_seed: float = _p(0.0, 0.0, 2.0 ** 31, '1',
-                               'seed of that variation (an integer)', low_open=False)
+                               'seed of that variation (an integer)', low_open=False, whole=True)
     plate_flexure: float = _p(0.0, 0.0, 1.0, '1',
                               '1 = the plate edge deflects under the load as a beam on an '
                               'elastic foundation (extended model), 0 = a rigid edge (the paper)',
@@ -248,7 +254,8 @@ class SimParams(_Validated):
     plate_window: float = _p(60.0, 1.0, 1000.0, 'm',
                              'length of plate whose crushing is tracked: a window from the '
                              'edge that rolls on over ice crushed through as the bow goes on')
-    max_floes: float = _p(24, 1, 1000, '1', 'most floes alive at once (oldest retired first)')
+    max_floes: float = _p(24, 1, 1000, '1', 'most floes alive at once (oldest retired first)',
+                          whole=True)
     floe_retire_distance: float = _p(150.0, 1.0, 1.0e4, 'm',
                                      'floes farther than this from the ship are retired')
 

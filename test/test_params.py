@@ -28,6 +28,14 @@ def test_out_of_range_values_are_refused_with_field_and_range(name, value):
         assert limit_of(name).text() in str(error.value)
 
 
+@pytest.mark.parametrize('name, value', [('sim.max_floes', 24.5), ('ice.thickness_seed', 0.5)])
+def test_a_count_or_a_seed_must_be_a_whole_number(name, value):
+    """They are doubles (ROS parameters) that the core truncates: 24.9 floes would be 24."""
+    with pytest.raises(ParameterError, match=f'{name} = {value} must be a whole number'):
+        Scenario().with_values({name: value})
+    assert Scenario().with_values({name: 7.0}).flat()[name] == 7.0
+
+
 def test_integer_accepted_where_a_double_is_declared():
     assert Scenario().with_values({'ice.thickness': 4}).ice.thickness == 4.0
 
