@@ -50,6 +50,17 @@ def _p(default, low, high, unit, description, low_open=True, whole=False):
                  metadata={'limit': Limit(low, high, unit, description, low_open, whole)})
 
 
+def _yaml_hint(value):
+    """Why a number came as text: YAML 1.1 reads ``1e-3`` (no point) as a string."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return ''
+    mantissa, _, exponent = repr(number).partition('e')
+    written = mantissa + ('' if '.' in mantissa else '.0') + (f'e{exponent}' if exponent else '')
+    return f' (YAML 1.1 reads an exponent without a decimal point as text: write {written})'
+
+
 class _Validated:
     """Base of the parameter groups: check every field against its limit."""
 
@@ -60,7 +71,8 @@ class _Validated:
             value = getattr(self, f.name)
             name = f'{self.GROUP}.{f.name}'
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise ParameterError(f'{name}: expected a number, got {value!r}')
+                raise ParameterError(f'{name}: expected a number, got {value!r}'
+                                     + _yaml_hint(value))
             f.metadata['limit'].check(value, name)
             object.__setattr__(self, f.name, float(value))
 
@@ -151,7 +163,8 @@ class IceParams(_Validated):
     """Plate ice and its mechanical properties (Table 2)."""
 
     GROUP = 'ice'
-    thickness: float = _p(4.5, 0.0, 30.0, 'm', 'thickness h of the plate ice')
+    thickness: float = _p(4.5, 0.1, 30.0, 'm', 'thickness h of the plate ice (a model of thick '
+                          'ice: 0.1 m at least)', low_open=False)
     density: float = _p(916.0, 0.0, 2000.0, 'kg/m^3', 'density of ice')
     youngs_modulus: float = _p(300.0e6, 0.0, 1.0e11, 'Pa', "Young's modulus E")
     flexural_strength: float = _p(0.5e6, 0.0, 1.0e8, 'Pa', 'flexural strength sigma_f')
@@ -227,7 +240,8 @@ class SimParams(_Validated):
     """Numerics and the ram protocol."""
 
     GROUP = 'sim'
-    dt: float = _p(0.0005, 0.0, 0.01, 's', 'fixed time step')
+    dt: float = _p(0.0005, 1.0e-5, 0.01, 's', "fixed time step (the paper's 0.0005 s; 1e-5 s "
+                   'at least: a ram of 100 s is then 1e7 steps)', low_open=False)
     impulse_duration: float = _p(0.0005, 0.0, 0.1, 's',
                                  'duration that turns an impulse into a peak force')
     initial_speed: float = _p(5.0, -20.0, 20.0, 'm/s', 'ship speed at the start of a ram',

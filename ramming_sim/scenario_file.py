@@ -59,7 +59,11 @@ def read_parameters(path):
     for key, section in sections:
         if (str(key).strip('/').split('/')[-1] in (NODE_NAME, '**') and isinstance(section, dict)
                 and isinstance(section.get('ros__parameters', {}), dict)):
-            return _flatten(section.get('ros__parameters', {}))
+            try:
+                return _flatten(section.get('ros__parameters', {}))
+            except RecursionError:
+                raise ParameterError(f'{path}: its parameters nest without end (a YAML alias '
+                                     'that holds itself)') from None
     raise ParameterError(f'{path}: no "/**/{NODE_NAME}: ros__parameters:" mapping, where a '
                          'scenario file holds its parameters')
 

@@ -73,6 +73,9 @@ def test_history_csv_has_the_time_history(tmp_path):
     (['--ice-restitution', '-0.1'], 'ice.restitution'),
     (['--ice-youngs-modulus', '0'], 'ice.youngs_modulus'),
     (['--sim-dt', '0'], 'sim.dt'),
+    (['--sim-dt', '1e-300'], 'sim.dt'),          # numba's "Int value is too large" once
+    (['--sim-dt', '1e-7'], 'sim.dt'),            # 1e9 steps a ram once
+    (['--thickness', '1e-300'], 'ice.thickness'),  # a ZeroDivisionError once
     (['--water-density', '-5'], 'water.density'),
     (['--set', 'ice.colour=3'], 'ice.colour'),
     (['--thrust', 'nan'], '--thrust'),
@@ -96,13 +99,44 @@ def test_unknown_yaml_key_is_refused(tmp_path):
     assert 'ice.thicknes' in done.stderr and 'Traceback' not in done.stderr
 
 
-def test_a_thickness_profile_that_is_not_one_is_refused(tmp_path):
+def test_a_yaml_alias_that_holds_itself_is_refused(tmp_path):
+    path = tmp_path / 'alias.yaml'
+    path.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice: &a {x: *a}\n')
+    done = _run(['campaign', '--config', str(path), '--rams', '1'])
+    assert done.returncode == 2 and 'Traceback' not in done.stderr
+    assert str(path) in done.stderr and 'nest without end' in done.stderr
+
+
+def test_a_number_yaml_reads_as_text_is_refused_saying_how_to_write_it(tmp_path):
+    path = tmp_path / 'exponent.yaml'
+    path.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n      thickness: 3e0\n')
+    done = _run(['campaign', '--config', str(path), '--rams', '1'])
+    assert done.returncode == 2 and 'Traceback' not in done.stderr
+    assert "ice.thickness: expected a number, got '3e0'" in done.stderr
+    assert 'write 3.0' in done.stderr
+
+
+@pytest.mark.parametrize('rows, said', [
+    ('0,3.0\n0,4.0\n', 'rise strictly'),
+    ('0,1000\n', 'a thickness of 1000 m'),
+    ('0,3.0\n10,1e-300\n', 'a thickness of 1e-300 m'),
+])
+def test_a_thickness_profile_out_of_the_ice_thickness_range_is_refused(tmp_path, rows, said):
     path = tmp_path / 'profile.csv'
-    path.write_text('x [m],ice thickness [m]\n0,3.0\n0,4.0\n')
+    path.write_text('x [m],ice thickness [m]\n' + rows)
     done = _run(['campaign', '--rams', '1', '--thickness-profile', str(path)])
     assert done.returncode == 2 and 'Traceback' not in done.stderr
     assert done.stderr.count('\n') == 1
-    assert '--thickness-profile' in done.stderr and 'rise strictly' in done.stderr
+    assert '--thickness-profile' in done.stderr and str(path) in done.stderr
+    assert said in done.stderr
+
+
+def test_a_thickness_and_a_profile_together_are_refused(tmp_path):
+    path = tmp_path / 'profile.csv'
+    path.write_text('x [m],ice thickness [m]\n0,3.0\n10,4.0\n')
+    done = _run(['campaign', '--rams', '1', '--thickness', '2', '--thickness-profile',
+                 str(path)])
+    assert done.returncode == 2 and '--thickness 2 and the thickness profile' in done.stderr
 
 
 @pytest.mark.slow

@@ -117,6 +117,9 @@ def test_monte_carlo_reports_the_spread(tmp_path, capsys):
     (['--vary', 'ice.friction=uniform:2,3', '--samples', '2'], '--vary'),
     (['--vary', 'ice.friction=normal:0.1,0.01'], '--vary'),
     (['--samples', '3'], '--samples'),
+    (['--thickness', '3:5:1e-9'], '--thickness'),       # 2e9 cases, gigabytes, once
+    (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '1000000000'], '--samples'),
+    (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '2', '--seed', '-1'], '--seed'),
     (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '2', '--thrust', '30,40'],
      '--thrust'),
 ])

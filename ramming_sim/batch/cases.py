@@ -35,6 +35,10 @@ class Case:
     values: dict = field(default_factory=dict)
 
 
+#: the most values a range may give: each is a campaign of its own
+MAX_VALUES = 10_000
+
+
 def _number(flag, text):
     try:
         value = float(text)
@@ -56,6 +60,9 @@ def _range(flag, text):
     if abs(count - round(count)) > 1e-9 * max(count, 1.0):
         raise BatchInputError(f'{flag} {text}: STEP does not divide STOP - START, '
                               'so the range cannot include both ends')
+    if count + 1 > MAX_VALUES:
+        raise BatchInputError(f'{flag} {text}: {count + 1:.3g} values, more than the '
+                              f'{MAX_VALUES} a sweep takes; give a larger STEP')
     return [round(start + k * step, RANGE_DIGITS) for k in range(int(round(count)) + 1)]
 
 

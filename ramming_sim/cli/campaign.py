@@ -11,6 +11,7 @@ under ``--bag`` ends the campaign with exit 2, the bag readable up to it.
 
 import csv
 import json
+import os
 import sys
 
 from ..core import NumericalInstabilityError
@@ -95,6 +96,15 @@ def run(args):
     check_ram_thrust(args.thrust, '--thrust')
     scenario = campaign_scenario(args)
     profile, profile_path = None, thickness_profile_of(args)
+    if profile_path and args.thickness is not None:
+        print(f'ramming-sim campaign: --thickness {args.thickness:g} and the thickness profile '
+              f'{profile_path}: give one (the profile replaces ice.thickness)', file=sys.stderr)
+        return 2
+    if args.history and args.bag and os.path.realpath(args.history) == os.path.realpath(
+            args.bag):
+        print(f'ramming-sim campaign: --history and --bag are both {args.history}: give two '
+              'paths', file=sys.stderr)
+        return 2
     if profile_path:
         from ..logs.thickness_profile import read_thickness_profile
         profile = read_thickness_profile(

@@ -13,7 +13,7 @@ checked before the first case: existing tables are refused unless ``--overwrite`
 import json
 import sys
 
-from ..batch.cases import BatchInputError, grid_cases, parse_values, scenario_with
+from ..batch.cases import MAX_VALUES, BatchInputError, grid_cases, parse_values, scenario_with
 from ..batch.montecarlo import parse_vary, sample_cases
 from ..batch.runner import run_cases
 from ..batch.table import monte_carlo_spread, table_paths, write_table
@@ -59,8 +59,11 @@ def _check(args):
         raise BatchInputError('--vary needs --samples N')
     if args.samples is not None and not args.vary:
         raise BatchInputError('--samples needs at least one --vary')
-    if args.samples is not None and args.samples < 1:
-        raise BatchInputError('--samples must be at least 1')
+    if args.samples is not None and not 1 <= args.samples <= MAX_VALUES:
+        raise BatchInputError(f'--samples must be between 1 and {MAX_VALUES} (each sample '
+                              'is a campaign of its own)')
+    if args.seed < 0:
+        raise BatchInputError(f'--seed {args.seed}: must be 0 or more')
     for path in table_paths(args.out) if args.out else ():
         new_file(path, '--out', args.overwrite)
 

@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..params import limit_of
+
 #: no drawn thickness below this fraction of the mean (a plate needs a thickness)
 MIN_FRACTION = 0.1
 
@@ -39,8 +41,11 @@ class ThicknessProfile:
             raise ValueError('a thickness profile holds only finite numbers')
         if np.any(np.diff(x) <= 0.0):
             raise ValueError('the x of a thickness profile must rise strictly')
-        if np.any(h <= 0.0):
-            raise ValueError('every thickness of a profile must be above 0 m')
+        limit = limit_of('ice.thickness')
+        if not all(limit.admits(v) for v in h):
+            worst = h[np.argmax(np.abs(h - 0.5 * (limit.low + limit.high)))]
+            raise ValueError(f'a thickness of {worst:g} m: every thickness of a profile must be '
+                             f'in {limit.text()} m, the range of ice.thickness')
         object.__setattr__(self, 'x', x)
         object.__setattr__(self, 'h', h)
 

@@ -54,12 +54,30 @@ def write_csv(log, stream):
     writer.writerows(rows(log))
 
 
+#: columns every sample must give (the others may be empty: a sensor between readings)
+REQUIRED = COLUMNS[:4]
+#: the range a value of a column must lie in, where it has one
+BOUNDS = {'speed over ground [kt]': (0.0, math.inf), 'pitch [deg]': (-90.0, 90.0),
+          'ice thickness [m]': (0.0, math.inf)}
+
+
 def _number(path, text, line, column):
+    if not text.strip():
+        if column in REQUIRED:
+            raise MonitoringFormatError(f'{path}: line {line}: {column} is empty (every sample '
+                                        f'gives {", ".join(REQUIRED)})')
+        return math.nan
     try:
-        return float(text) if text.strip() else math.nan
+        value = float(text)
     except ValueError:
         raise MonitoringFormatError(f'{path}: line {line}: {column} = {text!r} is not a number'
                                     ) from None
+    low, high = BOUNDS.get(column, (-math.inf, math.inf))
+    if not (math.isfinite(value) and low <= value <= high):
+        allowed = 'a finite number' + (f' in [{low:g}, {high:g}]' if column in BOUNDS else '')
+        raise MonitoringFormatError(f'{path}: line {line}: {column} = {text!r}: expected '
+                                    f'{allowed}')
+    return value
 
 
 def _check_header(path, table):
@@ -97,6 +115,10 @@ def read_csv(path):
                     dtype=float)
     if len(data) < 2:
         raise MonitoringFormatError(f'{path}: fewer than two samples')
+    back = np.flatnonzero(np.diff(data[:, 0]) <= 0.0)
+    if len(back):
+        raise MonitoringFormatError(f'{path}: time [s] does not rise from sample {back[0] + 1} '
+                                    f'to sample {back[0] + 2} of the file')
     t_ns = np.round(data[:, 0] * NS).astype(np.int64)
     x = data[:, 1]
     thrust_ok = ~np.isnan(data[:, 5])
