@@ -68,7 +68,7 @@ THRUST_LIMITS = (-1.2e6, 1.6e6)     # N, the sim's defaults
 START_UP = {
     'sim-yaml-out_of_range': ('sim', 'yaml', 'publish_rate', '5000.0', '(0, 2000] Hz'),
     'sim-yaml-wrong_type': ('sim', 'yaml', 'sim.real_time_factor', 'fast', 'a number'),
-    'sim-yaml-non_finite': ('sim', 'yaml', 'ice.thickness', '.nan', '(0, 30] m'),
+    'sim-yaml-non_finite': ('sim', 'yaml', 'ice.thickness', '.nan', '[0.1, 30] m'),
     'sim-p-non_finite': ('sim', 'p', 'thrust_limit_ahead', '.inf', '[0, 1e+08] N'),
     'autopilot-p-out_of_range': ('autopilot', 'p', 'ahead_thrust', '2.0e8', '[0, 1e+08] N'),
     'autopilot-yaml-wrong_type': ('autopilot', 'yaml', 'rams', 'many', 'an integer'),
@@ -187,7 +187,7 @@ def test_bad_start_up_parameter_exits_2_in_one_line(cell, start_ups):
 #: cell -> (node, parameter, value, words of the reason)
 RUN_TIME = {
     'sim-out_of_range': (SIM, 'publish_rate', 5000.0, '(0, 2000] Hz'),
-    'sim-wrong_type': (SIM, 'ice.thickness', 'thick', '(0, 30] m'),
+    'sim-wrong_type': (SIM, 'ice.thickness', 'thick', '[0.1, 30] m'),
     'sim-non_finite': (SIM, 'thrust_limit_ahead', math.nan, '[0, 1e+08] N'),
     'sim-unknown': (SIM, 'ice.colour', 1.0, 'unknown parameter'),
     'autopilot-out_of_range': ('autopilot', 'ahead_thrust', 2.0e8, '[0, 1e+08] N'),

@@ -226,7 +226,7 @@ class TestOpenWaterNode:
         assert all(m.data == pytest.approx(5.0e5) for m in probe.messages('thrust')[-10:])
         result = probe.set_parameter(NODE, 'ice.thickness', 99.0)
         assert not result.successful and 'ice.thickness' in result.reason and '30' in result.reason
-        result = probe.set_parameter(NODE, 'ice.thickness', 0.0)        # the range is (0, 30]
+        result = probe.set_parameter(NODE, 'ice.thickness', 0.0)        # the range is [0.1, 30]
         assert not result.successful and 'ice.thickness = 0.0 is outside' in result.reason
         assert probe.set_parameter(NODE, 'ice.thickness', 3).successful     # integer for a double
         assert probe.get_parameters(NODE, ['ice.thickness']) == {'ice.thickness': 3.0}
