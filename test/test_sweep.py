@@ -120,6 +120,14 @@ def test_monte_carlo_reports_the_spread(tmp_path, capsys):
     (['--thickness', '3:5:1e-9'], '--thickness'),       # 2e9 cases, gigabytes, once
     (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '1000000000'], '--samples'),
     (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '2', '--seed', '-1'], '--seed'),
+    # one value would be dropped unsaid: a drawn one replaces a set one
+    (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '2', '--set', 'ice.friction=0.9'],
+     '--vary ice.friction'),
+    (['--vary', 'ice.thickness=normal:5,0.1', '--samples', '2', '--thickness', '3'],
+     '--vary ice.thickness'),
+    (['--vary', 'ice.friction=normal:0.1,0.01', '--vary', 'ice.friction=normal:0.2,0.01',
+      '--samples', '2'], '--vary ice.friction'),
+    (['--thickness', '3', '--ice-thickness', '5'], '--thickness'),
     (['--vary', 'ice.friction=normal:0.1,0.01', '--samples', '2', '--thrust', '30,40'],
      '--thrust'),
 ])

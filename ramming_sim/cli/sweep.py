@@ -20,7 +20,12 @@ from ..batch.table import monte_carlo_spread, table_paths, write_table
 from ..params import check_ram_thrust
 from .campaign import campaign_scenario
 from .outputs import add_overwrite_argument, new_file
-from .scenario_args import add_pool_arguments, add_resistance_argument, add_scenario_arguments
+from .scenario_args import (
+    add_pool_arguments,
+    add_resistance_argument,
+    add_scenario_arguments,
+    named_on_command_line,
+)
 
 PROG = 'ramming-sim sweep'
 
@@ -68,6 +73,23 @@ def _check(args):
         new_file(path, '--out', args.overwrite)
 
 
+def _check_varied(args, varied, thickness_given):
+    """Refuse a parameter that ``--vary`` draws and the command line also sets, or draws twice.
+
+    A drawn value replaces a set one, so one of the two would be dropped unsaid.
+    """
+    seen = set()
+    for name in varied:
+        if name in seen:
+            raise BatchInputError(f'--vary {name}: given twice; give one distribution')
+        seen.add(name)
+    fixed = named_on_command_line(args) | ({'ice.thickness'} if thickness_given else set())
+    for name in varied:
+        if name in fixed:
+            raise BatchInputError(f'--vary {name}: the command line also sets {name} '
+                                  '(--set, its flag or --thickness); give one of the two')
+
+
 def _single(flag, values):
     if values is not None and len(values) != 1:
         raise BatchInputError(f'{flag}: a Monte Carlo (--vary) takes a single value')
@@ -80,11 +102,15 @@ def build_cases(args):
     base = campaign_scenario(args)
     thickness = (None if args.thickness_values is None
                  else parse_values('--thickness', args.thickness_values))
+    if thickness is not None and 'ice.thickness' in named_on_command_line(args):
+        raise BatchInputError('--thickness: the command line also sets ice.thickness (--set or '
+                              '--ice-thickness); give one of the two')
     thrust = [check_ram_thrust(value, '--thrust')
               for value in parse_values('--thrust', args.thrust_values)]
     if not args.vary:
         return grid_cases(base, thickness, thrust, args.rams), None
     distributions = [parse_vary(text) for text in args.vary]
+    _check_varied(args, [d.name for d in distributions], thickness is not None)
     h = _single('--thickness', thickness)
     if h is not None:
         base = scenario_with(base, '--thickness', {'ice.thickness': h})
