@@ -23,6 +23,10 @@ from ramming_sim.ros.topics import DEFAULT_QOS, Qos
 
 #: deep enough that a burst of messages at a high real-time factor is not dropped
 RECORDING_QOS = Qos(depth=10000)
+#: s wall between a subscription showing in the graph and trusting it matched: DDS matches
+#: endpoints after the graph shows them, and nothing of another process's matching can be
+#: observed; under load (the other test worker compiling kernels) it took over 1 s
+MATCH_SETTLE = 3.0
 
 BIN = Path(sys.executable).parent
 

@@ -14,7 +14,7 @@ import time
 import numpy as np
 from package_facts import CHECKOUT
 import pytest
-from ros_helpers import run_node, seconds, start_node, stop_node
+from ros_helpers import MATCH_SETTLE, run_node, seconds, start_node, stop_node
 from rosgraph_msgs.msg import Clock
 
 from ramming_sim.cli.demo import HOLD_FACTOR, REAL_TIME_FACTOR
@@ -66,6 +66,9 @@ def _start_recorded_sim(probe, ros_env, tmp_path, factor):
                             60.0), rec_log.read_text()
     assert probe.spin_until(
         lambda: probe.node.get_publishers_info_by_topic('/odom'), 60.0), sim_log.read_text()
+    # in the graph is not yet matched: a fresh-clone CI run released the sim before the
+    # recorder matched it (the other worker compiling kernels), and the bag stayed empty
+    probe.spin_for(MATCH_SETTLE)
     assert probe.set_parameter(SIM_NODE, 'sim.real_time_factor', factor).successful
     return sim, recorder, bag, sim_log, rec_log, probe.received['/clock']
 

@@ -16,7 +16,7 @@ from independent_readers import read_with_rosbags
 from nav_msgs.msg import Odometry
 from package_facts import CHECKOUT
 import pytest
-from ros_helpers import Probe, seconds, start_node, stop_node
+from ros_helpers import MATCH_SETTLE, Probe, seconds, start_node, stop_node
 from std_msgs.msg import Float64
 
 from ramming_sim.cli.demo import HOLD_FACTOR
@@ -36,8 +36,6 @@ SPAN = 5.0                  # s simulated both ships run, and both bags must hol
 #: s simulated by which each bag's odom has begun: the sims start at 0 once every endpoint
 #: is matched, so a bag may miss only what DDS delivered before it matched
 FIRST_ODOM = 0.5
-#: s wall between every subscription showing in the graph and the ships' release
-MATCH_SETTLE = 3.0
 SHIPS = {'/ship_a': {'start_gap': 500.0, 'thickness': 2.0, 'ahead': 1.6e6},
          '/ship_b': {'start_gap': 300.0, 'thickness': 3.5, 'ahead': 1.0e6}}
 #: x of the CG in odom at the start (the bow start_gap before the ice edge); they move < 20 m
