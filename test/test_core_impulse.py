@@ -108,43 +108,34 @@ def test_impulse_on_a_ship_with_added_masses_gives_the_coefficient_of_restitutio
 
 
 
-def _friction_ratio(d, n, before, body=1):
-    """Tangential over normal impulse on ``body``, from its change of momentum."""
-    impulse = (d.v[body, :2] - before[body, :2]) / d.inv_mass[body]
-    return abs(impulse @ np.array([-n[1], n[0]])) / (impulse @ n)
+def _sliding_friction(sim, p, n, bodies):
+    """Resolve a sliding contact: |J_t| / J_n on ``bodies[0]``, and its slip before and after.
 
-
-def _still_sliding(d, p, n, before, bodies):
-    """True when the contact slides after the impulses the way it slid before them.
-
-    Only then is the friction at Coulomb's limit rather than holding the bodies.
+    The impulse is body a's change of momentum; the slip, the tangential
+    relative speed at ``p``. Only a contact that slides the same way after the
+    impulses as before them has its friction at Coulomb's limit, not holding.
     """
-    t = np.array([-n[1], n[0]])
-    after = _normal_relative_speed(d, p, t, bodies)
-    v = d.v.copy()
-    d.v[:] = before
-    slid = _normal_relative_speed(d, p, t, bodies)
-    d.v[:] = v
-    return after * slid > 0.0
+    d, t = sim.data, np.array([-n[1], n[0]])
+    before, slid = d.v.copy(), _normal_relative_speed(d, p, t, bodies)
+    resolve_contacts(sim.model, d)
+    a = bodies[0]
+    impulse = (d.v[a, :2] - before[a, :2]) / d.inv_mass[a]
+    return abs(impulse @ t) / (impulse @ n), slid, _normal_relative_speed(d, p, t, bodies)
 
 
 @pytest.mark.parametrize('ice_ice, ship_ice', [(0.2, 0.5), (0.05, 0.3)])
 def test_floes_slide_on_each_other_with_the_ice_ice_friction(ice_ice, ship_ice):
     """Two floes sliding past each other: |J_t| = ice.ice_friction J_n, whatever ice.friction."""
     sim, _, p, n = _two_floes(ice_ice, hull_friction=ship_ice)
-    d = sim.data
-    before = d.v.copy()
-    resolve_contacts(sim.model, d)
-    assert _still_sliding(d, p, n, before, (1, 2))
-    assert _friction_ratio(d, n, before) == pytest.approx(ice_ice, rel=1e-9)
+    ratio, slid, slides = _sliding_friction(sim, p, n, (1, 2))
+    assert slid * slides > 0.0
+    assert ratio == pytest.approx(ice_ice, rel=1e-9)
 
 
 @pytest.mark.parametrize('ship_ice, ice_ice', [(0.3, 0.05), (0.05, 0.3)])
 def test_a_floe_slides_on_the_hull_with_the_ship_ice_friction(ship_ice, ice_ice):
     """A floe sliding along the hull: |J_t| = ice.friction J_n, whatever ice.ice_friction."""
     sim, p, n = _ship_and_floe(ship_ice, ice_ice)
-    d = sim.data
-    before = d.v.copy()
-    resolve_contacts(sim.model, d)
-    assert _still_sliding(d, p, n, before, (1, 0))
-    assert _friction_ratio(d, n, before) == pytest.approx(ship_ice, rel=1e-9)
+    ratio, slid, slides = _sliding_friction(sim, p, n, (1, 0))
+    assert slid * slides > 0.0
+    assert ratio == pytest.approx(ship_ice, rel=1e-9)

@@ -73,17 +73,14 @@ def _check(args):
         new_file(path, '--out', args.overwrite)
 
 
-def _check_varied(args, varied, thickness_given):
-    """Refuse a parameter that ``--vary`` draws and the command line also sets, or draws twice.
+def _check_varied(varied, fixed):
+    """Refuse a parameter that ``--vary`` draws twice, or draws while ``fixed`` sets it.
 
     A drawn value replaces a set one, so one of the two would be dropped unsaid.
     """
-    seen = set()
-    for name in varied:
-        if name in seen:
-            raise BatchInputError(f'--vary {name}: given twice; give one distribution')
-        seen.add(name)
-    fixed = named_on_command_line(args) | ({'ice.thickness'} if thickness_given else set())
+    twice = [name for name in varied if varied.count(name) > 1]
+    if twice:
+        raise BatchInputError(f'--vary {twice[0]}: given twice; give one distribution')
     for name in varied:
         if name in fixed:
             raise BatchInputError(f'--vary {name}: the command line also sets {name} '
@@ -102,7 +99,8 @@ def build_cases(args):
     base = campaign_scenario(args)
     thickness = (None if args.thickness_values is None
                  else parse_values('--thickness', args.thickness_values))
-    if thickness is not None and 'ice.thickness' in named_on_command_line(args):
+    fixed = named_on_command_line(args)
+    if thickness is not None and 'ice.thickness' in fixed:
         raise BatchInputError('--thickness: the command line also sets ice.thickness (--set or '
                               '--ice-thickness); give one of the two')
     thrust = [check_ram_thrust(value, '--thrust')
@@ -110,7 +108,8 @@ def build_cases(args):
     if not args.vary:
         return grid_cases(base, thickness, thrust, args.rams), None
     distributions = [parse_vary(text) for text in args.vary]
-    _check_varied(args, [d.name for d in distributions], thickness is not None)
+    _check_varied([d.name for d in distributions],
+                  fixed | ({'ice.thickness'} if thickness is not None else set()))
     h = _single('--thickness', thickness)
     if h is not None:
         base = scenario_with(base, '--thickness', {'ice.thickness': h})

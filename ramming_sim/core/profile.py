@@ -42,10 +42,10 @@ class ThicknessProfile:
         if np.any(np.diff(x) <= 0.0):
             raise ValueError('the x of a thickness profile must rise strictly')
         limit = limit_of('ice.thickness')
-        if not all(limit.admits(v) for v in h):
-            worst = h[np.argmax(np.abs(h - 0.5 * (limit.low + limit.high)))]
-            raise ValueError(f'a thickness of {worst:g} m: every thickness of a profile must be '
-                             f'in {limit.text()} m, the range of ice.thickness')
+        outside = [v for v in h if not limit.admits(v)]
+        if outside:
+            raise ValueError(f'a thickness of {outside[0]:g} m: every thickness of a profile '
+                             f'must be in {limit.text()} m, the range of ice.thickness')
         object.__setattr__(self, 'x', x)
         object.__setattr__(self, 'h', h)
 

@@ -36,6 +36,9 @@ from ..scenario_file import NODE_NAME
 TICK_PERIOD = 0.01
 #: wall seconds between two repeats of the same command warning
 WARN_THROTTLE = 1.0
+#: the dotted names of the ice parameters the plate carries itself: these apply from the
+#: next crack (:meth:`~ramming_sim.core.simulator.Simulator.set_ice`), the other ice.* at ~/reset
+PLATE_ICE_NAMES = frozenset(f'ice.{name}' for name in PLATE_ICE)
 SIM_TIME_REFUSED = ('use_sim_time: the sim node is the clock source and cannot run on '
                     'simulated time; leave use_sim_time false for it')
 
@@ -284,7 +287,7 @@ class SimNode(CheckedParameters, Node):
         changed = [p.name for p in parameters if p.name in self.values]
         self.values.update({p.name: p.value for p in parameters if p.name in self.values})
         self.pending = validate(self.values)
-        if any(name.startswith('ice.') and name[4:] in PLATE_ICE for name in changed):
+        if any(name in PLATE_ICE_NAMES for name in changed):
             self.sim.set_ice(self.pending.ice)
         if 'publish_rate' in changed:
             self._new_epoch(self.now_ns)
@@ -293,6 +296,6 @@ class SimNode(CheckedParameters, Node):
                                self.now_ns)
         later = [n for n in changed if (n.split('.')[0] in ('ship', 'water', 'sim')
                                         and n != 'sim.real_time_factor')
-                 or (n.startswith('ice.') and n[4:] not in PLATE_ICE)]
+                 or (n.startswith('ice.') and n not in PLATE_ICE_NAMES)]
         if later:
             self.get_logger().info(f'{", ".join(later)} will apply at the next ~/reset')
