@@ -75,15 +75,17 @@ def split_parameters(flat):
             {k: v for k, v in flat.items() if k not in physics})
 
 
-def load_scenario(path=None, overrides=None, allowed_extra=(), model=None):
+def load_scenario(path=None, overrides=None, allowed_extra=(), model=None, parameters=None):
     """A :class:`Scenario` from a model preset, a scenario file and dotted overrides.
 
     The preset is ``model``, else the file's ``model:`` key, else the default
     (:mod:`ramming_sim.models`); the file's values and then ``overrides``
     take precedence over it. Keys that are neither physics parameters, nor
     ``model``, nor in ``allowed_extra`` are refused, naming the key.
+    ``parameters``: the file's, already read (:func:`read_parameters` of
+    ``path``), so that it is not read again.
     """
-    flat = read_parameters(path or DEFAULT_FILE)
+    flat = dict(read_parameters(path or DEFAULT_FILE) if parameters is None else parameters)
     file_model = flat.pop('model', None)
     physics, extra = split_parameters(flat)
     unknown = sorted(set(extra) - set(allowed_extra))

@@ -297,6 +297,57 @@ def test_existing_output_is_refused_and_kept(name, tmp_path, real_bag, capsys):
     assert digest(kept) == before
 
 
+@pytest.mark.parametrize('name', sorted(OUTPUTS) + ['demo --runs'])
+def test_an_empty_output_path_is_refused(name, real_bag, capsys, monkeypatch):
+    """``--out ''`` is no name at all, not "no output" nor the default place."""
+    from ramming_sim.cli import demo
+    # were it let through, the demo would start its ROS processes in the working directory
+    monkeypatch.setattr(demo, 'run', lambda args: pytest.fail('the demo ran'))
+    argv = ['demo', '--runs', ''] if name == 'demo --runs' else _argv(name, real_bag, '')
+    refused(capsys, argv, name.split()[1], 'an empty path')
+
+
+#: directory outputs -> the files each writes into its directory (report: run and per ram)
+WRITTEN_IN_DIR = {
+    'validate --out': ['validate.json', 'validate_rams.csv', 'penetration.png',
+                       'max_pitch.png'],
+    'report --out': ['speed_pitch.png', 'ice_force.png', 'max_pitch_scene.png',
+                     'ram1_speed_pitch.png', 'ram1_ice_force.png', 'ram1_sequence.png',
+                     'ram1.gif', 'ram12_speed_pitch.png', 'ram12.gif'],
+}
+
+
+@pytest.mark.parametrize('name, file', [(name, file) for name, files in WRITTEN_IN_DIR.items()
+                                        for file in files])
+def test_a_file_the_command_would_write_into_its_directory_is_refused_and_kept(
+        name, file, tmp_path, real_bag, capsys):
+    """Before any ram runs or the log is read: nothing else appears in the directory."""
+    out = tmp_path / 'out'
+    out.mkdir()
+    kept = out / file
+    kept.write_text('recorded before')
+    refused(capsys, _argv(name, real_bag, out), out, file, 'exists', '--overwrite replaces')
+    assert kept.read_text() == 'recorded before'
+    assert os.listdir(out) == [file]
+
+
+def test_report_keeps_other_files_and_overwrites_only_when_asked(tmp_path, real_bag, capsys):
+    out = tmp_path / 'out'
+    out.mkdir()
+    (out / 'notes.txt').write_text('mine')
+    (out / 'ram2.gif.txt').write_text('not a figure')
+    assert main(['report', str(real_bag.parent), '--out', str(out)]) == 0
+    written = sorted(os.listdir(out))
+    assert 'speed_pitch.png' in written and 'ram1.gif' in written
+    capsys.readouterr()
+    refused(capsys, ['report', real_bag.parent, '--out', out], 'exists in it')
+    (out / 'speed_pitch.png').write_text('old')
+    assert main(['report', str(real_bag.parent), '--out', str(out), '--overwrite']) == 0
+    assert (out / 'speed_pitch.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+    assert sorted(os.listdir(out)) == written
+    assert (out / 'notes.txt').read_text() == 'mine'
+
+
 def test_export_overwrites_only_when_asked_and_never_its_bag(tmp_path, real_bag, capsys):
     out = tmp_path / 'log.csv'
     out.write_text('old')

@@ -15,6 +15,7 @@ from matplotlib.collections import PathCollection
 import numpy as np
 import pytest
 
+from ramming_sim import scenario_file
 from ramming_sim.batch.cases import BatchInputError
 from ramming_sim.batch.validation import (
     PROPERTY_SPREADS,
@@ -28,6 +29,7 @@ from ramming_sim.batch.validation import (
     trends,
 )
 from ramming_sim.batch.validation_figures import figure
+from ramming_sim.cli import scenario_args
 from ramming_sim.cli.main import build_parser, main
 from ramming_sim.cli.scenario_args import NODE_SETTINGS
 from ramming_sim.cli.validate import CSV_FIELDS, CSV_FILE, JSON_FILE
@@ -41,6 +43,8 @@ from ramming_sim.models import PRESETS, preset
 from ramming_sim.params import Scenario
 from ramming_sim.scenario_file import load_scenario
 
+#: one ram of at most 1 s
+QUICK = ['--samples', '1', '--bands', '4.5', '--set', 'sim.ram_time_limit=1', '--no-progress']
 SHORT = ['--samples', '2', '--bands', '3.0,4.5', '--set', 'sim.ram_time_limit=4',
          '--model', 'paper', '--no-progress']
 FOUR = {'penetration_mean_m', 'penetration_sd_m', 'max_pitch_mean_deg', 'max_pitch_sd_deg'}
@@ -333,6 +337,60 @@ def test_unwritable_out_is_refused_before_any_ram(tmp_path):
     assert stderr.startswith(f'ramming-sim validate: --out {blocker / "figures"}: cannot '
                              'write there')
     assert stderr.count('\n') == 1
+
+
+def test_out_refuses_a_file_it_would_write_unless_overwrite_and_keeps_the_others(tmp_path):
+    out = tmp_path / 'out'
+    out.mkdir()
+    (out / 'notes.txt').write_text('mine')
+    (out / JSON_FILE).write_text('recorded before')
+    code, stdout, stderr = validate(*QUICK, '--out', str(out))
+    assert code == 2 and stdout == ''
+    assert stderr == (f'ramming-sim validate: --out {out}: {JSON_FILE} exists in it; '
+                      'refusing to overwrite it (--overwrite replaces it)\n')
+    assert sorted(p.name for p in out.iterdir()) == ['notes.txt', JSON_FILE]
+    assert (out / JSON_FILE).read_text() == 'recorded before'
+    code, stdout, stderr = validate(*QUICK, '--out', str(out), '--overwrite')
+    assert code == 0, stderr
+    assert json.loads((out / JSON_FILE).read_text())['samples'] == 1
+    assert (out / 'notes.txt').read_text() == 'mine'
+
+
+def _scenario_file(path, ice):
+    """A scenario file of the ``ice`` parameters ({name: YAML text}); its path."""
+    path.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n'
+                    + ''.join(f'      {name}: {value}\n' for name, value in ice.items()),
+                    encoding='utf-8')
+    return path
+
+
+def test_a_scenario_file_with_a_thickness_profile_is_refused(tmp_path):
+    """Each ram's thickness is drawn from its band: a profile would be dropped unsaid."""
+    profile = tmp_path / 'track.csv'
+    profile.write_text('x [m],ice thickness [m]\n0,3.0\n100,5.0\n')
+    config = _scenario_file(tmp_path / 'profile.yaml', {'thickness_profile': profile})
+    code, stdout, stderr = validate(*QUICK, '--config', str(config))
+    assert code == 2 and stdout == ''
+    assert stderr == (f'ramming-sim validate: {config}: ice.thickness_profile {profile}: '
+                      "validate draws each ram's thickness from its band of Table 3, so no "
+                      'profile applies; give a scenario file without one\n')
+
+
+def test_the_scenario_file_is_read_once(tmp_path, monkeypatch):
+    config = _scenario_file(tmp_path / 'mine.yaml', {'snow_thickness': 0.3})
+    reads, read = [], scenario_file.read_parameters
+
+    def counted(path):
+        reads.append(path)
+        return read(path)
+
+    for module in (scenario_args, scenario_file):
+        monkeypatch.setattr(module, 'read_parameters', counted)
+    args = build_parser('validate').parse_args(
+        ['validate', *QUICK, '--model', 'extended', '--config', str(config)])
+    document, rows, _ = validate_command(args)
+    assert reads == [str(config)]
+    assert document['model'] == 'extended' and rows[0]['snow_thickness_m'] == 0.3
 
 
 def test_the_extended_model_takes_table_3s_snow_off_each_em_reading():

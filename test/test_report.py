@@ -117,7 +117,11 @@ def test_export_layout_and_csv_report(run, tmp_path, capsys):
     pitch = np.array([float(r[3]) for r in table[1:]])
     assert -pitch.min() == pytest.approx(max(r.max_pitch_deg for r in rams), abs=1e-4)
     capsys.readouterr()
+    # a CSV log has no per-ram figures: a bag report's in the directory are not in the way
+    (tmp_path / 'csv_report').mkdir()
+    (tmp_path / 'csv_report' / 'ram1.gif').write_text('of a bag report')
     assert main(['report', str(out), '--out', str(tmp_path / 'csv_report')]) == 0
+    assert (tmp_path / 'csv_report' / 'ram1.gif').read_text() == 'of a bag report'
     from_csv = report.rams(report.load(str(out)))
     assert len(from_csv) == 2
     assert from_csv[1].penetration == pytest.approx(campaign.rams[1].penetration, abs=0.05)

@@ -12,7 +12,8 @@ import pytest
 
 from ramming_sim.batch.cases import BatchInputError, pair, parse_values
 from ramming_sim.batch.montecarlo import parse_vary, sample_cases, spread
-from ramming_sim.cli.main import main
+from ramming_sim.cli.main import build_parser, main
+from ramming_sim.cli.sweep import build_cases
 from ramming_sim.params import Scenario
 
 SHORT = ['--rams', '2', '--set', 'sim.ram_time_limit=4', '--no-progress']
@@ -135,3 +136,66 @@ def test_bad_input_exits_2_with_one_line_naming_the_flag(args, flag, capsys):
     assert main(['sweep', '--rams', '1', *args, '--no-progress']) == 2
     err = capsys.readouterr().err
     assert err.count('\n') == 1 and flag in err, err
+
+
+@pytest.mark.parametrize('out', ['table/', 'table', '.'])
+def test_out_naming_a_directory_is_refused_asking_for_a_file_name(out, tmp_path, monkeypatch,
+                                                                  capsys):
+    """``--out dir/`` would write ``dir/.json`` and ``dir/.csv``, hidden files of no name."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / 'table').mkdir()
+    assert main(['sweep', '--thickness', '4.5', '--rams', '1', '--no-progress',
+                 '--out', out]) == 2
+    err = capsys.readouterr().err
+    assert err == (f'ramming-sim sweep: --out {out}: a directory, not a file name; give '
+                   'PREFIX, a file name (the sweep writes PREFIX.json and PREFIX.csv)\n')
+    assert sorted(p.name for p in tmp_path.rglob('*')) == ['table']
+
+
+@pytest.fixture
+def profile_config(tmp_path):
+    """A scenario file whose ice.thickness_profile is a 3-5 m profile; its path."""
+    profile = tmp_path / 'track.csv'
+    profile.write_text('x [m],ice thickness [m]\n0,3.0\n100,5.0\n')
+    config = tmp_path / 'scenario.yaml'
+    config.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n'
+                      f'      thickness_profile: {profile}\n')
+    return config
+
+
+def test_a_scenario_files_thickness_profile_is_the_ice_of_every_case(tmp_path, profile_config,
+                                                                     capsys):
+    """Each case is the campaign ``ramming-sim campaign --config`` runs on the same profile."""
+    code, document, _ = sweep(tmp_path, 'profile', '--thrust', '35,45', '--config',
+                              str(profile_config))
+    assert code == 0
+    assert document['thickness_profile'] == str(profile_config.parent / 'track.csv')
+    capsys.readouterr()
+    assert main(['campaign', '--thrust', '45', '--rams', '2', '--set', 'sim.ram_time_limit=4',
+                 '--config', str(profile_config), '--json']) == 0
+    campaign = json.loads(capsys.readouterr().out)
+    case = document['cases'][1]
+    assert {key: case[key] for key in campaign} == campaign
+    _, uniform, _ = sweep(tmp_path, 'uniform', '--thrust', '35,45')
+    assert uniform['cases'][1]['rams'] != case['rams']
+    assert 'thickness_profile' not in uniform
+    args = build_parser('sweep').parse_args(
+        ['sweep', *MONTE_CARLO[:-2], '--config', str(profile_config)])
+    cases, _, _ = build_cases(args)
+    assert [list(c.profile.h) for c in cases] == [[3.0, 5.0]] * 3
+
+
+@pytest.mark.parametrize('args, flag', [
+    (['--thickness', '4'], '--thickness'),
+    (['--ice-thickness', '4'], '--set ice.thickness or --ice-thickness'),
+    (['--set', 'ice.thickness=4'], '--set ice.thickness or --ice-thickness'),
+    (['--vary', 'ice.thickness=normal:4,0.1', '--samples', '2'], '--vary ice.thickness'),
+])
+def test_a_thickness_with_a_scenario_files_profile_is_refused(args, flag, profile_config,
+                                                              capsys):
+    assert main(['sweep', '--rams', '1', '--no-progress', '--config', str(profile_config),
+                 *args]) == 2
+    err = capsys.readouterr().err
+    assert err == (f'ramming-sim sweep: {flag}: {profile_config} names a thickness profile, '
+                   f'{profile_config.parent / "track.csv"} (ice.thickness_profile), which '
+                   'replaces ice.thickness; give one of the two\n')

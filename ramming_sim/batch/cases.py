@@ -25,7 +25,8 @@ class Case:
 
     ``values`` are the parameters that vary between cases ({dotted name:
     value}), for the table; ``index`` orders the table whatever order the
-    cases finish in.
+    cases finish in. ``profile``: the ice's thickness along the track
+    (:class:`~ramming_sim.core.profile.ThicknessProfile`), else the scenario's.
     """
 
     index: int
@@ -33,6 +34,7 @@ class Case:
     thrust_kn: float
     rams: int
     values: dict = field(default_factory=dict)
+    profile: object = None
 
 
 #: the most values a range may give: each is a campaign of its own

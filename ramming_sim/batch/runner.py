@@ -31,7 +31,8 @@ def run_case(case):
     """
     row = {'case': case.index, 'values': dict(case.values), 'error': None}
     try:
-        campaign = run_campaign(case.scenario, case.thrust_kn * 1e3, case.rams)
+        campaign = run_campaign(case.scenario, case.thrust_kn * 1e3, case.rams,
+                                profile=case.profile)
     except NumericalInstabilityError as error:
         row.update(thickness_m=case.scenario.ice.thickness, thrust_kN_per_m=case.thrust_kn,
                    initial_speed_m_s=case.scenario.sim.initial_speed, rams=[],

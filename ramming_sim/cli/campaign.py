@@ -17,11 +17,13 @@ import sys
 from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
-from .outputs import add_overwrite_argument, new_file, writable_dir
+from .outputs import OutputPath, add_overwrite_argument, new_file, writable_dir
 from .scenario_args import (
     add_resistance_argument,
     add_scenario_arguments,
+    read_profile_of,
     scenario_from_args,
+    scenario_parameters,
     thickness_profile_of,
 )
 
@@ -34,10 +36,13 @@ def add_arguments(parser):
     parser.add_argument('--rams', type=int, default=5, help='number of rams (default 5)')
     add_resistance_argument(parser)
     parser.add_argument('--json', action='store_true', help='print one JSON object')
-    parser.add_argument('--history', metavar='CSV', help='write the sampled time history')
-    parser.add_argument('--bag', metavar='DIR', help='write a rosbag2 MCAP bag of the run')
-    parser.add_argument('--figures', metavar='DIR', help="write every ram's figures (Figs. 6-8 "
-                        'and an animated GIF) into DIR')
+    parser.add_argument('--history', metavar='CSV', action=OutputPath,
+                        help='write the sampled time history')
+    parser.add_argument('--bag', metavar='DIR', action=OutputPath,
+                        help='write a rosbag2 MCAP bag of the run')
+    parser.add_argument('--figures', metavar='DIR', action=OutputPath,
+                        help="write every ram's figures (Figs. 6-8 and an animated GIF) "
+                        'into DIR')
     parser.add_argument('--thickness-profile', metavar='CSV',
                         help='ice thickness along the track: x [m], ice thickness [m], or a '
                         "monitoring CSV's EM column; replaces ice.thickness (docs/model.md); "
@@ -46,8 +51,8 @@ def add_arguments(parser):
     add_scenario_arguments(parser)
 
 
-def campaign_scenario(args):
-    """The scenario of a campaign command line."""
+def campaign_scenario(args, parameters=None):
+    """The scenario of a campaign command line (``parameters``: its scenario file's, if read)."""
     extra = {}
     if args.thickness is not None:
         extra['ice.thickness'] = args.thickness
@@ -55,7 +60,7 @@ def campaign_scenario(args):
         extra['sim.initial_speed'] = args.initial_speed
     if not args.resistance:
         extra['ship.resistance_coefficient'] = 0.0
-    return scenario_from_args(args, extra)
+    return scenario_from_args(args, extra, parameters)
 
 
 def print_table(result, stream=sys.stdout):
@@ -94,8 +99,9 @@ def run(args):
         print('ramming-sim campaign: --rams must be at least 1', file=sys.stderr)
         return 2
     check_ram_thrust(args.thrust, '--thrust')
-    scenario = campaign_scenario(args)
-    profile, profile_path = None, thickness_profile_of(args)
+    parameters = scenario_parameters(args)
+    scenario = campaign_scenario(args, parameters)
+    profile, profile_path = None, thickness_profile_of(args, parameters)
     if profile_path and args.thickness is not None:
         print(f'ramming-sim campaign: --thickness {args.thickness:g} and the thickness profile '
               f'{profile_path}: give one (the profile replaces ice.thickness)', file=sys.stderr)
@@ -106,11 +112,7 @@ def run(args):
               'paths', file=sys.stderr)
         return 2
     if profile_path:
-        from ..logs.thickness_profile import read_thickness_profile
-        profile = read_thickness_profile(
-            profile_path, '--thickness-profile' if args.thickness_profile
-            else f'{args.config or "the scenario file"}: ice.thickness_profile:',
-            scenario.ice.snow_thickness)
+        profile = read_profile_of(args, profile_path, scenario.ice.snow_thickness)
     if args.history:
         new_file(args.history, '--history', args.overwrite)
     if args.figures:

@@ -7,8 +7,8 @@ rclpy or the compiled core), so ``--help`` and each command start fast.
 Bad input and unusable files exit with code 2 and a one-line reason, never a
 traceback: a :class:`~ramming_sim.params.ParameterError`, a
 :class:`~ramming_sim.user_error.UserError` (unreadable bag or CSV, bad flag,
-unwritable output, full disk) or an ``OSError`` of a file, all turned into
-that line here.
+unwritable output, empty output path, full disk) or an ``OSError`` of a
+file, all turned into that line here, the parser's own included.
 """
 
 import argparse
@@ -45,14 +45,18 @@ def build_parser(command=None):
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     # the top-level parser has no option with a value: the first word is the command
-    parser = build_parser(next((arg for arg in argv if not arg.startswith('-')), None))
-    args = parser.parse_args(argv)
+    command = next((arg for arg in argv if not arg.startswith('-')), None)
+    parser = build_parser(command)
+    from ..nodes.command_line import refuse
+    from ..user_error import UserError
+    try:
+        args = parser.parse_args(argv)
+    except UserError as error:      # an argument's own check (outputs.OutputPath)
+        return refuse(f'ramming-sim {command}', error)
     if args.command is None:
         parser.print_help()
         return 0
-    from ..nodes.command_line import refuse
     from ..params import ParameterError
-    from ..user_error import UserError
     try:
         return _module(args.command).run(args)
     except (ParameterError, UserError) as error:

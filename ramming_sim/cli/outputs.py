@@ -3,12 +3,17 @@
 A command that would compute for minutes and then fail to write, or
 silently replace a file, loses work or a record. :func:`new_file` refuses
 an existing file unless ``--overwrite`` is given (never the command's own
-input) and a place where no file can be created; :func:`writable_dir`
-creates a directory and proves it writable. Both raise a
-:class:`~ramming_sim.user_error.UserError` naming the flag and the path.
+input) and a place where no file can be created; :func:`new_files_in`
+refuses a directory that already holds a file the command would write into
+it; :func:`writable_dir` creates a directory and proves it writable. They
+raise a :class:`~ramming_sim.user_error.UserError` naming the flag and the
+path. Every output flag parses with :class:`OutputPath`, which refuses an
+empty path (``--out ''``), that would otherwise read as no output at all.
 """
 
+import argparse
 import os
+import re
 import tempfile
 
 from ..user_error import UserError
@@ -18,6 +23,19 @@ OVERWRITE_HELP = 'replace existing output files (without it they are refused)'
 
 def add_overwrite_argument(parser):
     parser.add_argument('--overwrite', action='store_true', help=OVERWRITE_HELP)
+
+
+class OutputPath(argparse.Action):
+    """``action=`` of a flag that names an output file or directory: an empty one is refused.
+
+    It raises the :class:`UserError` out of the parser (argparse would print its usage
+    too), and :func:`ramming_sim.cli.main.main` makes it the usual one line and exit 2.
+    """
+
+    def __call__(self, parser, namespace, value, option_string=None):
+        if not value:
+            raise UserError(f'{option_string}: an empty path; give a file or directory name')
+        setattr(namespace, self.dest, value)
 
 
 def _probe(directory, flag, path):
@@ -49,6 +67,27 @@ def new_file(path, flag, overwrite=False, inputs=()):
             raise UserError(f'{flag} {path}: exists; refusing to overwrite it '
                             '(--overwrite replaces it)')
     _probe(os.path.dirname(path), flag, path)
+
+
+def new_files_in(directory, flag, overwrite=False, names=(), patterns=()):
+    """Refuse ``flag``'s ``directory`` if it holds a file the command would write into it.
+
+    Those are ``names`` and the names that match one of ``patterns`` (regular
+    expressions of a whole name); other files in it are fine. Unless
+    ``overwrite``, an existing one is refused; a directory by such a name always
+    is. Nothing is created: a directory that does not exist holds nothing.
+    """
+    if not os.path.isdir(directory):
+        return
+    for name in sorted(os.listdir(directory)):
+        if name not in names and not any(re.fullmatch(p, name) for p in patterns):
+            continue
+        if os.path.isdir(os.path.join(directory, name)):
+            raise UserError(f'{flag} {directory}: {name} in it is a directory, where the '
+                            'command writes a file; give another directory')
+        if not overwrite:
+            raise UserError(f'{flag} {directory}: {name} exists in it; refusing to overwrite '
+                            'it (--overwrite replaces it)')
 
 
 def writable_dir(path, flag):

@@ -9,30 +9,55 @@ The log is only read. An unreadable log, a log without a completed ram or an
 unwritable DIR exits 2 with one line (:func:`ramming_sim.cli.main.main`),
 DIR before anything is printed or drawn; a damaged bag is reported as far
 as it is readable, with a warning.
+
+A DIR that already holds a file the report would write is refused unless
+``--overwrite``, before the log is read (:func:`out_files`): which rams a
+bag holds is known only once it is read, so for a bag any per-ram figure
+(``ram<N>_speed_pitch.png``, ..., ``ram<N>.gif``, whatever N) counts; a
+CSV log has none. Other files in DIR are fine.
 """
 
 import os
+import re
 import sys
 
 from ..logs import report
 from ..user_error import UserError
-from .outputs import writable_dir
+from .outputs import OutputPath, add_overwrite_argument, new_files_in, writable_dir
 
 
 def add_arguments(parser):
     parser.add_argument('log', help='bag directory, .mcap file or monitoring .csv')
-    parser.add_argument('--out', metavar='DIR', help='directory for the PNG figures '
-                        '(default: <LOG>_report)')
+    parser.add_argument('--out', metavar='DIR', action=OutputPath,
+                        help='directory for the PNG figures (default: <LOG>_report)')
     parser.add_argument('--measured', action='store_true',
                         help="set the paper's measured Table 3 beside the simulated one")
+    add_overwrite_argument(parser)
+
+
+def out_files(log_path):
+    """(names, patterns) of the files the report of ``log_path`` writes into DIR.
+
+    The run's figures by name; for a bag, each ram's as a regular expression
+    of the ram number, as they are known before the bag is read.
+    """
+    from ..logs import plots, ram_figures
+    names = tuple(plots.FILES.values())
+    if report.is_monitoring_csv(log_path):
+        return names, ()
+    return names, tuple(re.escape(pattern).replace(re.escape('{}'), '[0-9]+')
+                        for pattern in ram_figures.FILES.values())
 
 
 def run(args):
-    return write(report.load(args.log), args.log, args.out, args.measured)
+    out = args.out or os.path.normpath(args.log).rsplit('.', 1)[0] + '_report'
+    names, patterns = out_files(args.log)
+    new_files_in(out, '--out', args.overwrite, names, patterns)
+    return write(report.load(args.log), args.log, out, args.measured)
 
 
-def write(log, name, out=None, measured=False):
-    """The report of ``log`` (a loaded ShipLog, read from path ``name``): print it, write DIR.
+def write(log, name, out, measured=False):
+    """The report of ``log`` (a loaded ShipLog, read from path ``name``): print it, write ``out``.
 
     :func:`run` reads the log. ``ramming-sim demo`` calls the same
     :mod:`ramming_sim.logs.report` functions on the log it loaded for the export.
@@ -42,7 +67,6 @@ def write(log, name, out=None, measured=False):
     if not ram_list:
         raise UserError(f'{name}: no completed ram in the log'
                         + (f' (damaged: {damage})' if damage else ''))
-    out = out or os.path.normpath(name).rsplit('.', 1)[0] + '_report'
     writable_dir(out, '--out')
     if damage:
         print(f'ramming-sim report: warning: {damage}', file=sys.stderr)

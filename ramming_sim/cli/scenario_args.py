@@ -30,8 +30,24 @@ def add_scenario_arguments(parser):
                            else 'X', help=f'{limit.description} [{limit.unit}]')
 
 
-def scenario_from_args(args, extra=None):
-    """The scenario of a command: file, then ``--set``, then explicit flags, then ``extra``."""
+def scenario_parameters(args):
+    """The parameters of a command line's scenario file (``--config``, else the default).
+
+    A command that needs them more than once reads them once with this and
+    passes them to the functions below (``parameters``); without, each reads the file.
+    """
+    return read_parameters(args.config or DEFAULT_FILE)
+
+
+def _parameters(args, parameters):
+    return scenario_parameters(args) if parameters is None else parameters
+
+
+def scenario_from_args(args, extra=None, parameters=None):
+    """The scenario of a command: file, then ``--set``, then explicit flags, then ``extra``.
+
+    ``parameters``: the file's, if :func:`scenario_parameters` has read them.
+    """
     overrides = {}
     for item in args.set:
         name, sep, value = item.partition('=')
@@ -47,7 +63,7 @@ def scenario_from_args(args, extra=None):
             overrides[name] = value
     overrides.update(extra or {})
     return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS,
-                         model=getattr(args, 'model', None))
+                         model=getattr(args, 'model', None), parameters=parameters)
 
 
 def named_on_command_line(args):
@@ -60,7 +76,7 @@ def named_on_command_line(args):
     return named | {name for name in names() if getattr(args, name, None) is not None}
 
 
-def named_in_config_file(args):
+def named_in_config_file(args, parameters=None):
     """The dotted parameter names the user's own ``--config`` file sets (none without one).
 
     Unlike the default file, which names every parameter, a file the user gave
@@ -68,24 +84,34 @@ def named_in_config_file(args):
     """
     if not getattr(args, 'config', None):
         return set()
-    return set(read_parameters(args.config)) - {'model'}
+    return set(_parameters(args, parameters)) - {'model'}
 
 
-def thickness_profile_of(args):
+def thickness_profile_of(args, parameters=None):
     """The profile file of a command line: ``--thickness-profile``, else the scenario
     file's ``ice.thickness_profile`` (the sim node's parameter), else None."""
     if getattr(args, 'thickness_profile', None):
         return args.thickness_profile
-    named = read_parameters(args.config or DEFAULT_FILE).get('ice.thickness_profile')
+    named = _parameters(args, parameters).get('ice.thickness_profile')
     return named if isinstance(named, str) and named else None
 
 
-def model_of(args):
+def read_profile_of(args, path, snow):
+    """The :class:`~ramming_sim.core.profile.ThicknessProfile` of :func:`thickness_profile_of`'s
+    ``path``, ``snow`` m of snow taken off a monitoring CSV's EM readings; an error names
+    ``--thickness-profile`` or the scenario file's ``ice.thickness_profile``, whichever gave it."""
+    from ..logs.thickness_profile import read_thickness_profile
+    return read_thickness_profile(
+        path, '--thickness-profile' if getattr(args, 'thickness_profile', None)
+        else f'{args.config or "the scenario file"}: ice.thickness_profile:', snow)
+
+
+def model_of(args, parameters=None):
     """The model preset a command line runs: ``--model``, else the file's ``model:``, else
     the default (as :func:`~ramming_sim.scenario_file.load_scenario` picks it)."""
     if getattr(args, 'model', None):
         return args.model
-    return read_parameters(args.config or DEFAULT_FILE).get('model', DEFAULT_MODEL)
+    return _parameters(args, parameters).get('model', DEFAULT_MODEL)
 
 
 #: keys of the scenario file that configure the ROS node, not the physics

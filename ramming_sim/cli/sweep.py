@@ -6,11 +6,16 @@ case); ``--vary NAME=normal:MEAN,SD --samples N --seed S`` draws the cases
 instead. Cases run on ``--jobs`` local processes or, with ``--scheduler
 tcp://HOST:PORT``, on a Dask cluster; the table is the same either way.
 Each case is a campaign as ``ramming-sim campaign`` runs it (same scenario
-rules, open-water resistance 0 unless ``--resistance``). ``--out PREFIX`` is
-checked before the first case: existing tables are refused unless ``--overwrite``.
+rules, open-water resistance 0 unless ``--resistance``), on the thickness
+profile the ``--config`` file's ``ice.thickness_profile`` names, if it names
+one: the profile replaces ``ice.thickness``, so setting or drawing that too
+is refused. ``--out PREFIX`` is checked before the first case: a directory
+is refused (PREFIX names files), existing tables unless ``--overwrite``.
 """
 
+from dataclasses import replace
 import json
+import os
 import sys
 
 from ..batch.cases import MAX_VALUES, BatchInputError, grid_cases, parse_values, scenario_with
@@ -19,12 +24,15 @@ from ..batch.runner import run_cases
 from ..batch.table import monte_carlo_spread, table_paths, write_table
 from ..params import check_ram_thrust
 from .campaign import campaign_scenario
-from .outputs import add_overwrite_argument, new_file
+from .outputs import OutputPath, add_overwrite_argument, new_file
 from .scenario_args import (
     add_pool_arguments,
     add_resistance_argument,
     add_scenario_arguments,
     named_on_command_line,
+    read_profile_of,
+    scenario_parameters,
+    thickness_profile_of,
 )
 
 PROG = 'ramming-sim sweep'
@@ -44,7 +52,8 @@ def add_arguments(parser):
                              '(repeatable; out-of-range draws are drawn again)')
     parser.add_argument('--samples', type=int, help='Monte Carlo samples (with --vary)')
     parser.add_argument('--seed', type=int, default=0, help='Monte Carlo seed (default 0)')
-    parser.add_argument('--out', metavar='PREFIX', help='write PREFIX.json and PREFIX.csv')
+    parser.add_argument('--out', metavar='PREFIX', action=OutputPath,
+                        help='write PREFIX.json and PREFIX.csv')
     add_overwrite_argument(parser)
     parser.add_argument('--json', action='store_true', help='print the JSON table')
     parser.add_argument('--no-progress', action='store_true', help='no progress bar on stderr')
@@ -69,6 +78,9 @@ def _check(args):
                               'is a campaign of its own)')
     if args.seed < 0:
         raise BatchInputError(f'--seed {args.seed}: must be 0 or more')
+    if args.out is not None and (args.out.endswith(os.sep) or os.path.isdir(args.out)):
+        raise BatchInputError(f'--out {args.out}: a directory, not a file name; give PREFIX, '
+                              'a file name (the sweep writes PREFIX.json and PREFIX.csv)')
     for path in table_paths(args.out) if args.out else ():
         new_file(path, '--out', args.overwrite)
 
@@ -93,10 +105,35 @@ def _single(flag, values):
     return None if values is None else values[0]
 
 
+def _check_profile(args, path, thickness, fixed, varied):
+    """Refuse a thickness set or drawn as well as the profile ``path``, which replaces it."""
+    flag = ('--thickness' if thickness is not None
+            else '--vary ice.thickness' if 'ice.thickness' in varied
+            else '--set ice.thickness or --ice-thickness' if 'ice.thickness' in fixed else None)
+    if flag is not None:
+        raise BatchInputError(f'{flag}: {args.config or "the scenario file"} names a thickness '
+                              f'profile, {path} (ice.thickness_profile), which replaces '
+                              'ice.thickness; give one of the two')
+
+
+def _on_profile(args, path, cases):
+    """``cases`` on the thickness profile ``path``, read once per snow depth among them (a
+    monitoring CSV's EM readings are snow + ice: each case takes its own snow off)."""
+    profiles = {}
+    for case in cases:
+        snow = case.scenario.ice.snow_thickness
+        if snow not in profiles:
+            profiles[snow] = read_profile_of(args, path, snow)
+    return [replace(case, profile=profiles[case.scenario.ice.snow_thickness])
+            for case in cases]
+
+
 def build_cases(args):
-    """The cases of a command line and the Monte Carlo description (None for a grid)."""
+    """The cases of a command line, the Monte Carlo description (None for a grid) and the
+    thickness profile's path (None without one)."""
     _check(args)
-    base = campaign_scenario(args)
+    parameters = scenario_parameters(args)
+    base = campaign_scenario(args, parameters)
     thickness = (None if args.thickness_values is None
                  else parse_values('--thickness', args.thickness_values))
     fixed = named_on_command_line(args)
@@ -105,19 +142,23 @@ def build_cases(args):
                               '--ice-thickness); give one of the two')
     thrust = [check_ram_thrust(value, '--thrust')
               for value in parse_values('--thrust', args.thrust_values)]
-    if not args.vary:
-        return grid_cases(base, thickness, thrust, args.rams), None
     distributions = [parse_vary(text) for text in args.vary]
-    _check_varied([d.name for d in distributions],
-                  fixed | ({'ice.thickness'} if thickness is not None else set()))
-    h = _single('--thickness', thickness)
-    if h is not None:
-        base = scenario_with(base, '--thickness', {'ice.thickness': h})
-    cases = sample_cases(base, distributions, args.samples, args.seed,
-                         _single('--thrust', thrust), args.rams)
-    monte_carlo = {'seed': args.seed, 'samples': args.samples,
-                   'vary': [f'{d.name}={d.kind}:{d.a:g},{d.b:g}' for d in distributions]}
-    return cases, monte_carlo
+    profile = thickness_profile_of(args, parameters)
+    if profile:
+        _check_profile(args, profile, thickness, fixed, [d.name for d in distributions])
+    if not distributions:
+        cases, monte_carlo = grid_cases(base, thickness, thrust, args.rams), None
+    else:
+        _check_varied([d.name for d in distributions],
+                      fixed | ({'ice.thickness'} if thickness is not None else set()))
+        h = _single('--thickness', thickness)
+        if h is not None:
+            base = scenario_with(base, '--thickness', {'ice.thickness': h})
+        cases = sample_cases(base, distributions, args.samples, args.seed,
+                             _single('--thrust', thrust), args.rams)
+        monte_carlo = {'seed': args.seed, 'samples': args.samples,
+                       'vary': [f'{d.name}={d.kind}:{d.a:g},{d.b:g}' for d in distributions]}
+    return (cases if profile is None else _on_profile(args, profile, cases)), monte_carlo, profile
 
 
 def _number(value, spec):
@@ -127,6 +168,9 @@ def _number(value, spec):
 def print_table(document, stream=None):
     """The table as text: one line per case, then the Monte Carlo spread if any."""
     stream = sys.stdout if stream is None else stream
+    if 'thickness_profile' in document:
+        print(f"ice thickness along the track: {document['thickness_profile']} (h [m] is "
+              "the scenario's ice.thickness, which the profile replaces)", file=stream)
     rows = document['cases']
     varied = sorted({name for row in rows for name in row['values']} - {'ice.thickness'})
     print(f"{'case':>5} {'h [m]':>7} {'thrust':>7} "
@@ -149,10 +193,12 @@ def print_table(document, stream=None):
 
 
 def run(args):
-    cases, monte_carlo = build_cases(args)
+    cases, monte_carlo, profile = build_cases(args)
     rows = run_cases(cases, jobs=args.jobs or 1, scheduler=args.scheduler,
                      progress=not args.no_progress)
     document = {'rams': args.rams, 'cases': rows}
+    if profile is not None:
+        document['thickness_profile'] = profile
     if monte_carlo is not None:
         document['monte_carlo'] = {**monte_carlo, 'spread': monte_carlo_spread(rows)}
     if args.out:

@@ -10,8 +10,11 @@ side by side with the targets: mean penetration within +-30 % of the
 measured, mean max pitch within +-0.5 deg, penetration falling and pitch
 rising with thickness. The scenario (``--model``, ``--config``, ``--set``,
 flags) is the campaign's, open-water resistance 0 unless ``--resistance``;
-the protocol sets the thickness, initial speed and thrust of each ram, and
-the ice properties scatter about the scenario's values. The EM reading is
+the protocol sets the thickness, initial speed and thrust of each ram (so a
+scenario file that names ``ice.thickness_profile`` is refused), and the ice
+properties scatter about the scenario's values. ``--out DIR`` is checked
+before any ram: one of :func:`out_files` in it is refused unless
+``--overwrite``; other files are fine. The EM reading is
 snow + ice: the extended model takes Table 3's snow off it
 (:data:`~ramming_sim.batch.validation.TABLE3_SNOW`) unless ``--snow-fraction``
 or ``ice.snow_thickness`` (on the command line or in the user's ``--config``
@@ -35,6 +38,7 @@ from ..batch.validation import (
     trends,
 )
 from .campaign import campaign_scenario
+from .outputs import OutputPath, add_overwrite_argument, new_files_in
 from .scenario_args import (
     add_pool_arguments,
     add_resistance_argument,
@@ -42,6 +46,8 @@ from .scenario_args import (
     model_of,
     named_in_config_file,
     named_on_command_line,
+    scenario_parameters,
+    thickness_profile_of,
 )
 
 PROG = 'ramming-sim validate'
@@ -72,8 +78,9 @@ def add_arguments(parser):
                              '"Snow"; 0, or --set ice.snow_thickness=0: bare ice)')
     add_resistance_argument(parser)
     add_pool_arguments(parser)
-    parser.add_argument('--out', metavar='DIR',
+    parser.add_argument('--out', metavar='DIR', action=OutputPath,
                         help=f'write {JSON_FILE}, {CSV_FILE} and the PNG figures into DIR')
+    add_overwrite_argument(parser)
     parser.add_argument('--json', action='store_true', help='print the JSON document')
     parser.add_argument('--no-progress', action='store_true', help='no progress bar on stderr')
     # the protocol sets each ram's thickness and initial speed over the campaign's scenario
@@ -81,8 +88,15 @@ def add_arguments(parser):
     add_scenario_arguments(parser)
 
 
-def _check_out(path):
-    """Create ``--out DIR`` now, so an unwritable one is refused before any ram runs."""
+def out_files():
+    """The names of the files ``--out DIR`` writes."""
+    from ..batch.validation_figures import FIGURES
+    return (JSON_FILE, CSV_FILE) + tuple(file_name for *_, file_name in FIGURES.values())
+
+
+def _check_out(path, overwrite):
+    """Create ``--out DIR`` now, so an unwritable one, or one that holds a file of
+    :func:`out_files` (unless ``overwrite``), is refused before any ram runs."""
     try:
         os.makedirs(path, exist_ok=True)
         probe = os.path.join(path, f'.{JSON_FILE}.probe')
@@ -92,6 +106,18 @@ def _check_out(path):
     except OSError as error:
         raise BatchInputError(f'--out {path}: cannot write there ({error.strerror}); '
                               'give a writable directory') from None
+    new_files_in(path, '--out', overwrite, names=out_files())
+
+
+def _check_no_profile(args, parameters):
+    """Refuse a scenario file that names ``ice.thickness_profile``: each ram's thickness is
+    drawn from its band, so the profile would be dropped unsaid."""
+    profile = thickness_profile_of(args, parameters)
+    if profile:
+        raise BatchInputError(f'{args.config or "the scenario file"}: ice.thickness_profile '
+                              f"{profile}: validate draws each ram's thickness from its band "
+                              'of Table 3, so no profile applies; give a scenario file '
+                              'without one')
 
 
 def _check(args):
@@ -112,17 +138,20 @@ def validate(args):
     """The JSON document of a command line, the per-ram rows and the measured bands."""
     _check(args)
     bands = measured_bands(None if args.bands is None else parse_values('--bands', args.bands))
-    chosen = named_on_command_line(args) | named_in_config_file(args)
-    base = protocol_base(campaign_scenario(args), model_of(args), args.snow_fraction,
+    parameters = scenario_parameters(args)      # the scenario file, read once
+    _check_no_profile(args, parameters)
+    chosen = named_on_command_line(args) | named_in_config_file(args, parameters)
+    model = model_of(args, parameters)
+    base = protocol_base(campaign_scenario(args, parameters), model, args.snow_fraction,
                          'ice.snow_thickness' in chosen)
     if args.out is not None:
-        _check_out(args.out)
+        _check_out(args.out, args.overwrite)
     rams = draw_protocol(bands, base, args.samples, args.seed, args.snow_fraction)
     rows = run_cases(rams, jobs=args.jobs or 1, scheduler=args.scheduler,
                      progress=not args.no_progress, worker=run_band_ram)
     results = [band_result(band, [r for r in rows if r['band_low_m'] == band.low])
                for band in bands]
-    document = {'model': model_of(args), 'samples': args.samples, 'seed': args.seed,
+    document = {'model': model, 'samples': args.samples, 'seed': args.seed,
                 'snow': snow_record(base, args.snow_fraction), 'bands': results,
                 'trends': trends(results)}
     return document, rows, bands

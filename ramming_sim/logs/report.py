@@ -291,8 +291,13 @@ def autopilot_rams(log):
                                      for _, _, msg in log.bag.decoded([topic])]
 
 
+def is_monitoring_csv(path):
+    """Whether :func:`load` reads ``path`` as a monitoring CSV (else as a bag)."""
+    return str(path).lower().endswith('.csv')
+
+
 def load(path):
     """A ShipLog of a monitoring CSV (``*.csv``) or of a bag (directory or .mcap)."""
     from .monitoring import read_csv
     from .shiplog import from_bag
-    return read_csv(path) if str(path).lower().endswith('.csv') else from_bag(path)
+    return read_csv(path) if is_monitoring_csv(path) else from_bag(path)
