@@ -20,8 +20,9 @@ $(STAMP): $(DEPS_STAMP) setup.py setup.cfg
 	$(VENV)/bin/python -m pip install --no-build-isolation -e .
 	touch $@
 
-# numba compiles the physics core here (about 15 s), not in the first run; again
-# whenever a core source changes.
+# The physics core is compiled here, not in the first run: into numba's cache (a
+# minute or two) and into the native module that spares a run numba (about two
+# minutes more; ramming_sim/core/native.py). Again whenever a core source changes.
 $(KERNELS_STAMP): $(STAMP) $(wildcard ramming_sim/core/*.py)
 	$(VENV)/bin/python -m ramming_sim.core.precompile
 	touch $@

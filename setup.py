@@ -12,11 +12,13 @@ PACKAGE = 'ramming_sim'
 
 
 class InstallWithKernels(install):
-    """``install``, then numba's compile of the physics core into the installed copy's cache.
+    """``install``, then the compile of the physics core into the installed copy.
 
     colcon builds an ament_python package with ``setup.py install``, so after
-    ``colcon build`` the first ``ros2 run ramming_sim sim`` loads the kernels
-    instead of compiling them (about 15 s). A staged install (``--root``:
+    ``colcon build`` the first ``ros2 run ramming_sim sim`` takes the native
+    kernels (ramming_sim.core.native: no numba at all) or numba's cached ones,
+    instead of compiling them (a minute or two; the build takes that and about
+    two minutes more for the native module). A staged install (``--root``:
     wheels, distribution packages) runs elsewhere, maybe on another CPU, and
     compiles at its first run.
     """

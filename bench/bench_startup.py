@@ -1,9 +1,11 @@
 """Start-up of the commands: wall seconds from launch to exit (or to the first ``odom``).
 
-Every figure is the median of ``--runs`` fresh processes with the numba
-cache warm (the kernels compiled at install), and, where the command runs
-the core, one process with a cold cache (an empty ``NUMBA_CACHE_DIR``: the
-compile a changed source or a read-only install pays once). ``sim`` is timed
+Every figure is the median of ``--runs`` fresh processes as installed (the
+kernels compiled at install: the native module, ramming_sim.core.native),
+and, where the command runs the core, the same on numba's kernels
+(``RAMMING_SIM_NATIVE=0``: what a changed source or another CPU runs on)
+from its warm cache, and one process of those with a cold cache (an empty
+``NUMBA_CACHE_DIR``: the compile such a run pays once). ``sim`` is timed
 from its launch to the first ``odom`` a subscriber in this process receives
 (on a private DDS domain, localhost discovery). The ROS wheels' bootstrapper
 re-executes every Python process once to set ``LD_LIBRARY_PATH``; its cost
@@ -88,9 +90,19 @@ def colcon_build(workspace):
     return time.perf_counter() - start, workspace / 'install' / 'ramming_sim'
 
 
-def row(what, command, warm, cold_seconds=None):
-    cold_text = '' if cold_seconds is None else f', cold cache {cold_seconds:6.2f} s'
-    print(f'  {what:<58} warm {warm:6.2f} s{cold_text}   ({command})')
+def row(what, command, *figures):
+    """One line: ``what``, then each (label, seconds) of ``figures``, then ``command``."""
+    text = ', '.join(f'{label} {seconds:6.2f} s'.strip() for label, seconds in figures)
+    print(f'  {what:<46} {text}   ({command})')
+
+
+def kernel_figures(function, fresh, scratch, runs):
+    """(label, seconds) of ``function(env)`` on the native kernels, numba's warm, numba's cold."""
+    from ramming_sim.core.native import SWITCH
+    numba = {**fresh, SWITCH: '0'}
+    return (('native', median(lambda: function(fresh), runs)),
+            ('numba warm', median(lambda: function(numba), runs)),
+            ('numba cold', function(cold(numba, scratch))))
 
 
 def main():
@@ -119,22 +131,22 @@ def measure(args, fresh, scratch):
     python = [sys.executable, '-c', 'pass']
     bare = median(lambda: wall(python, {**os.environ, '_ROS_WHEELS_BOOTSTRAP_COMPLETE': '1'}),
                   args.runs)
-    row('python -c pass, bootstrapper skipped', 'env _ROS_WHEELS_BOOTSTRAP_COMPLETE=1', bare)
+    row('python -c pass, bootstrapper skipped', 'env _ROS_WHEELS_BOOTSTRAP_COMPLETE=1',
+        ('', bare))
     row('python -c pass, with the bootstrapper re-exec', 'as a shell starts it',
-        median(lambda: wall(python, fresh), args.runs))
+        ('', median(lambda: wall(python, fresh), args.runs)))
 
     tool = [str(BIN / 'ramming-sim')]
     row('ramming-sim --help', 'ramming-sim --help',
-        median(lambda: wall([*tool, '--help'], fresh), args.runs))
+        ('', median(lambda: wall([*tool, '--help'], fresh), args.runs)))
     row('ramming-sim campaign (1 ram, 4.5 m)', ' '.join(['ramming-sim', *CAMPAIGN]),
-        median(lambda: wall([*tool, *CAMPAIGN], fresh), args.runs),
-        wall([*tool, *CAMPAIGN], cold(fresh, scratch)))
+        *kernel_figures(lambda env: wall([*tool, *CAMPAIGN], env), fresh, scratch, args.runs))
     for node in NODES:
         row(f'{node} --help', f'{node} --help',
-            median(lambda: wall([str(BIN / node), '--help'], fresh), args.runs))
+            ('', median(lambda: wall([str(BIN / node), '--help'], fresh), args.runs)))
     sim = [str(BIN / 'sim')]
     row('sim: launch to first odom', '.venv/bin/sim',
-        median(lambda: first_odom(sim, fresh), args.runs), first_odom(sim, cold(fresh, scratch)))
+        *kernel_figures(lambda env: first_odom(sim, env), fresh, scratch, args.runs))
     if args.colcon:
         workspace = scratch / 'ws'
         workspace.mkdir()
@@ -144,8 +156,8 @@ def measure(args, fresh, scratch):
         installed = {**fresh, 'PYTHONPATH': str(site / 'site-packages'), 'AMENT_PREFIX_PATH':
                      os.pathsep.join([str(prefix), fresh['AMENT_PREFIX_PATH']])}
         first = first_odom([str(prefix / 'lib' / 'ramming_sim' / 'sim')], installed)
-        print(f'  {"first run after colcon build: launch to first odom":<58} {first:6.2f} s'
-              '   (install/ramming_sim/lib/ramming_sim/sim, what ros2 run starts)')
+        row('first run after colcon build: launch to first odom',
+            'install/ramming_sim/lib/ramming_sim/sim, what ros2 run starts', ('', first))
 
 
 if __name__ == '__main__':

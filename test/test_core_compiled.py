@@ -56,3 +56,15 @@ def test_the_entry_point_is_found_again_and_computes_as_the_dispatcher():
     assert entry(pair, k) == _total.py_func(pair, k) == 7.5
     # another layout, another compiled version
     assert compiled.entry_point(_total, (Pair(np.arange(4.0), 2), 3.0)) is not entry
+
+
+def test_values_numba_types_alike_have_one_layout():
+    """The converse, which the native kernels rely on: one numba type, one layout."""
+    alike = [(Pair(np.zeros((1, 4)), 1.0), Pair(np.zeros((5, 4)), np.float64(2.0))),
+             (Pair(np.zeros(3), 1), Pair(np.ones(9), np.int64(7))),
+             (Pair(np.zeros((4, 4)).T, True), Pair(np.asfortranarray(np.zeros((2, 3))),
+                                                   np.bool_(False))),
+             (Pair(np.zeros((4, 4))[::2], 0.5), Pair(np.zeros((6, 6))[:, 1:3], 0.25))]
+    for a, b in alike:
+        assert typeof(a) == typeof(b), (a, b)
+        assert compiled.layout(a) == compiled.layout(b), (a, b)

@@ -5,7 +5,8 @@ from pathlib import Path
 import subprocess
 import sys
 
-from ramming_sim.core.kernel_cache import STAMP, drop_stale_kernels, sources_digest
+from ramming_sim.core.kernel_cache import STAMP, drop_stale_kernels
+from ramming_sim.core.sources import sources_digest
 
 
 def make_core(tmp_path):
@@ -58,7 +59,8 @@ def test_numba_cache_dir_is_where_the_kernels_and_the_digest_go(tmp_path):
     """With NUMBA_CACHE_DIR set, numba caches there, and so the digest lives there too."""
     code = ('import ramming_sim.core\n'
             'from ramming_sim.core.kernel_cache import cache_directory\n'
-            'print(cache_directory())\n')
+            'from ramming_sim.core.step import run_steps\n'
+            'print(cache_directory(run_steps))\n')
     result = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
                             check=True, timeout=120,
                             env={**os.environ, 'NUMBA_CACHE_DIR': str(tmp_path)})

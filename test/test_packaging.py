@@ -72,6 +72,7 @@ def test_the_batch_tools_help_imports_no_command():
     assert imported_by('ramming_sim.cli.main', ['--help']) == []
 
 
-def test_a_campaign_imports_the_core_only():
+def test_a_campaign_imports_none_of_them():
+    """Not even numba: the native kernels serve (ramming_sim.core.native)."""
     argv = ['campaign', '--thickness', '4.5', '--rams', '1', '--json']
-    assert imported_by('ramming_sim.cli.main', argv) == ['numba']
+    assert imported_by('ramming_sim.cli.main', argv) == []

@@ -17,6 +17,7 @@ from package_facts import CHECKOUT, EXECUTABLES
 import pytest
 
 from ramming_sim.core.kernel_cache import NOTICE, STAMP
+from ramming_sim.core.native import MODULE, SWITCH
 
 pytestmark = pytest.mark.slow
 
@@ -98,6 +99,9 @@ PYTHON_DIR = Path('lib', f'python{sys.version_info[0]}.{sys.version_info[1]}', '
 def campaign(prefix, env=(), wrap=()):
     """``ramming-sim campaign`` of one ram from the install at ``prefix``; (result, stderr).
 
+    Python lists every import on stderr (``PYTHONPROFILEIMPORTTIME``, which the
+    ROS wheels' re-execution keeps): :func:`imports_numba` reads it.
+
     The ram is cut at 5 s simulated: what is tested is where the kernels come
     from, and the default ram (105 s, 9 floes) took seconds per run.
     """
@@ -105,13 +109,20 @@ def campaign(prefix, env=(), wrap=()):
     command = [*wrap, sys.executable, '-m', 'ramming_sim.cli.main', 'campaign', '--rams', '1',
                '--sim-ram-time-limit', '5', '--json',
                '--config', str(prefix / 'share/ramming_sim/config/shirase_ii.yaml')]
-    environment = {k: v for k, v in os.environ.items() if k != 'NUMBA_CACHE_DIR'}
-    environment.update(PYTHONPATH=str(prefix / PYTHON_DIR), **dict(env))
+    environment = {k: v for k, v in os.environ.items() if k not in ('NUMBA_CACHE_DIR', SWITCH)}
+    environment.update(PYTHONPATH=str(prefix / PYTHON_DIR), PYTHONPROFILEIMPORTTIME='1',
+                       **dict(env))
     # not in the checkout, which -m would import instead of the install
     result = subprocess.run(command, capture_output=True, text=True, timeout=600,
                             cwd=prefix.parent, env=environment)
     assert result.returncode == 0, result.stderr
     return json.loads(result.stdout), result.stderr
+
+
+def imports_numba(stderr):
+    """Whether a process whose stderr this is imported numba (:func:`campaign`'s import list)."""
+    return any(line.startswith('import time:') and line.rpartition('|')[2].strip() == 'numba'
+               for line in stderr.splitlines())
 
 
 def read_only(path):
@@ -129,23 +140,31 @@ def read_only(path):
 
 
 def test_the_build_compiles_the_kernels_into_the_install(prefix):
-    """colcon build runs setup.py install, which compiles the core into the install's cache."""
-    cache = Path(prefix, PYTHON_DIR, 'ramming_sim', 'core', '__pycache__')
-    assert (cache / STAMP).is_file()
-    assert list(cache.glob('step.run_steps-*.nbi'))
+    """colcon build runs setup.py install, which compiles the core into the install: numba's
+    cache and the native module, so that a run loads no numba at all."""
+    core = Path(prefix, PYTHON_DIR, 'ramming_sim', 'core')
+    assert (core / '__pycache__' / STAMP).is_file()
+    assert list((core / '__pycache__').glob('step.run_steps-*.nbi'))
+    assert list(core.glob(MODULE + '.*.so')) and (core / (MODULE + '.json')).is_file()
     _, stderr = campaign(prefix)
     assert COMPILING not in stderr
+    assert not imports_numba(stderr)
+    _, stderr = campaign(prefix, {SWITCH: '0'})
+    assert COMPILING not in stderr and imports_numba(stderr)
 
 
 def test_a_moved_install_keeps_its_kernels_and_a_read_only_one_compiles_once(prefix, tmp_path):
-    """A read-only install falls back to a per-user cache: one compile, announced, then loads."""
+    """A moved or read-only install keeps its native kernels; numba's (the fallback) go to a
+    per-user cache where the install is read-only: one compile, announced, then loads."""
     moved = tmp_path / 'prefix'
     shutil.copytree(prefix, moved, symlinks=True)
     expected, stderr = campaign(moved)
-    assert COMPILING not in stderr                  # numba's stamps are content hashes
+    assert COMPILING not in stderr and not imports_numba(stderr)   # records of contents
     user_cache = {'XDG_CACHE_HOME': str(tmp_path / 'cache')}
     wrap = read_only(moved)
-    results = [campaign(moved, user_cache, wrap) for _ in range(2)]
+    result, stderr = campaign(moved, user_cache, wrap)
+    assert result == expected and COMPILING not in stderr and not imports_numba(stderr)
+    results = [campaign(moved, {**user_cache, SWITCH: '0'}, wrap) for _ in range(2)]
     assert [stderr.count(COMPILING) for _, stderr in results] == [1, 0]
     assert all(result == expected for result, _ in results)
     caches = list((tmp_path / 'cache' / 'numba').glob('core_*'))

@@ -1,12 +1,17 @@
-"""The physics core: the 2D ramming model of Sawamura, pure numpy and numba, no ROS."""
+"""The physics core: the 2D ramming model of Sawamura, pure numpy and numba, no ROS.
+
+The kernels Python calls come compiled ahead of time where they can
+(:mod:`.native`), and otherwise from numba.
+"""
 
 from .ice import bearing_force, breaking_length, characteristic_length, freeboard, snow_load
-from .kernel_cache import announce_compiles, cache_directory, drop_stale_kernels
+from .kernel_cache import prepare
+from .native import NATIVE
 from .simulator import BreakEvent, Floe, NumericalInstabilityError, Sample, Simulator
+from .step import run_steps
 
-# numba loads cached kernels at their first call, not at import: this runs before that
-drop_stale_kernels(cache_directory())
-announce_compiles()
+if NATIVE is None:
+    prepare(run_steps)
 
 __all__ = ['BreakEvent', 'Floe', 'NumericalInstabilityError', 'Sample', 'Simulator',
            'bearing_force', 'breaking_length', 'characteristic_length', 'freeboard', 'snow_load']

@@ -4,11 +4,11 @@ Compiled like the other stages, so that a whole ram runs in one call; the
 breaks are returned as event rows in ``Data.events``, never as callbacks.
 """
 
-from numba import njit
 import numpy as np
 
 from .hydro import floe_mass
 from .ice import crack_distance
+from .jit import njit
 from .model import (
     MAX_CIRCLES,
     OUT_CAPACITY,

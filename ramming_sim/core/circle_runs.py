@@ -12,7 +12,7 @@ instead of a few per circle.
 
 import math
 
-from numba import njit
+from .jit import njit
 
 
 @njit(cache=True, inline='always')

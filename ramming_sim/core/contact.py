@@ -10,12 +10,12 @@ columns in contact. The floes' circle contacts are
 :mod:`~ramming_sim.core.floe_contacts`.
 """
 
-from numba import njit
 import numpy as np
 
 from .flank import flank_load
 from .geometry import cross, point_velocity
 from .ice import waterline_breadth
+from .jit import njit
 from .model import (
     OUT_CONTACT_M,
     OUT_CONTACT_WIDTH,

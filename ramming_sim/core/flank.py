@@ -34,9 +34,8 @@ in its first ram's channel until its waterlines grow wider).
 
 import math
 
-from numba import njit
-
 from .ice import waterline_slope
+from .jit import njit
 
 
 @njit(cache=True, inline='always')

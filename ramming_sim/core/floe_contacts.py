@@ -9,11 +9,11 @@ one pair are merged into one contact point and normal, which the impulses of
 :mod:`~ramming_sim.core.contact`.
 """
 
-from numba import njit
 import numpy as np
 
 from .circle_runs import add_run_against_line, indices_between, indices_in_box
 from .geometry import box_distance, boxes_apart
+from .jit import njit
 from .model import (
     PLATE,
     PLATE_BOTTOM,

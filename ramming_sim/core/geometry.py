@@ -4,8 +4,9 @@ Angles are counter-clockwise in the (x forward, z up) plane, so a positive
 angle lifts the bow. Lists of points are (n, 2) arrays.
 """
 
-from numba import njit
 import numpy as np
+
+from .jit import njit
 
 
 @njit(cache=True, inline='always')

@@ -1,9 +1,9 @@
 """Body forces: thrust, gravity, buoyancy, radiation damping, resistance, floe drag."""
 
-from numba import njit
 import numpy as np
 
 from .geometry import immersed_area_centroid, to_world
+from .jit import njit
 
 
 @njit(cache=True, inline='always')

@@ -2,7 +2,7 @@
 
 import math
 
-from numba import njit
+from .jit import njit
 
 
 def freeboard(thickness, ice_density, water_density, snow_load=0.0):

@@ -1,9 +1,8 @@
 """Collision response by instantaneous impulses (Eq. 6) with Coulomb friction."""
 
-from numba import njit
-
 from .contact import add_ship_load
 from .geometry import cross, point_velocity
+from .jit import njit
 from .model import (
     OUT_FLOE_TOUCHING,
     OUT_TOUCHING,

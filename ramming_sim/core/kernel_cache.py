@@ -9,40 +9,33 @@ Numba keys each cached function on its own source file only, but the step
 inlines kernels from other files (``contact.py`` into ``step.py``): after an
 edit of ``contact.py`` alone, ``run_steps`` would load the code compiled from
 the old ``contact.py``, silently. So the core keeps a digest of all its
-sources next to the cache; on import, if the digest differs, every cached
-kernel is deleted and compiled again on first use. Failing to write is
-ignored (numba then compiles without caching).
+sources next to the cache; before numba first loads a kernel (:func:`prepare`),
+if the digest differs, every cached kernel is deleted and compiled again on
+first use. Failing to write is ignored (numba then compiles without caching).
 
-Installing the package compiles the kernels (:mod:`ramming_sim.core.precompile`);
-a compile that still happens at run time (a changed source, a read-only install whose
-per-user cache is empty, a new ``NUMBA_CACHE_DIR``, another CPU) takes about 15 s, so
+Installing the package compiles the kernels (:mod:`ramming_sim.core.precompile`),
+and a run takes them from the native module (:mod:`~ramming_sim.core.native`)
+where it can. A compile of numba's that still happens at run time (a changed
+source, a read-only install whose per-user cache is empty, a new
+``NUMBA_CACHE_DIR``, another CPU) takes a minute or two, so
 :func:`announce_compiles` says so on stderr before it starts.
 """
 
-import hashlib
 from pathlib import Path
 import sys
 
-from numba.core import event
+from .sources import CORE, sources_digest
 
-CORE = Path(__file__).resolve().parent
 STAMP = 'core_sources.sha256'
 KERNEL_FILES = ('*.nbi', '*.nbc')     # numba's index and data files
-NOTICE = 'ramming_sim: compiling the physics kernels, about 15 s, once (numba cache: {})'
+NOTICE = ('ramming_sim: compiling the physics kernels, a minute or two, once '
+          '(numba cache: {})')
 
 
-def sources_digest(core=CORE):
-    """SHA-256 over the names and contents of the core's Python sources."""
-    digest = hashlib.sha256()
-    for path in sorted(core.glob('*.py')):
-        digest.update(path.name.encode() + b'\0' + path.read_bytes())
-    return digest.hexdigest()
-
-
-def cache_directory():
-    """The directory numba caches the core's kernels in (all core files share one)."""
-    from .step import run_steps
-    return Path(run_steps.stats.cache_path)
+def cache_directory(kernel):
+    """The directory numba caches the core's kernels in, asked of one kernel's dispatcher
+    (all core files share one)."""
+    return Path(kernel.stats.cache_path)
 
 
 def drop_stale_kernels(cache, core=CORE):
@@ -67,25 +60,38 @@ def drop_stale_kernels(cache, core=CORE):
     return True
 
 
-class _Notice(event.Listener):
-    """Prints :data:`NOTICE` when numba starts compiling the first core kernel of the process."""
-
-    said = False
-
-    def on_start(self, ev):
-        module = ev.data['dispatcher'].py_func.__module__
-        if not self.said and module.startswith(__package__ + '.'):
-            self.said = True
-            print(NOTICE.format(cache_directory()), file=sys.stderr, flush=True)
-
-    def on_end(self, ev):
-        pass
-
-
 def announce_compiles():
     """Say on stderr, once, before numba compiles a core kernel in this process.
 
     numba broadcasts ``numba:compile`` only for a kernel that is not in its
     cache, so a process that loads every kernel prints nothing.
     """
-    event.register('numba:compile', _Notice())
+    from numba.core import event
+
+    class Notice(event.Listener):
+        said = False
+
+        def on_start(self, ev):
+            module = ev.data['dispatcher'].py_func.__module__
+            if not self.said and module.startswith(__package__ + '.'):
+                self.said = True
+                print(NOTICE.format(cache_directory(ev.data['dispatcher'])), file=sys.stderr,
+                      flush=True)
+
+        def on_end(self, ev):
+            pass
+
+    event.register('numba:compile', Notice())
+
+
+def prepare(kernel):
+    """Before numba loads or compiles any core kernel: drop stale ones, announce compiles.
+
+    ``kernel`` is any core kernel's numba dispatcher (:func:`cache_directory`).
+
+    numba loads cached kernels at their first call, not at import, so this
+    runs when the core is imported, or, where the native kernels serve
+    (:mod:`~ramming_sim.core.jit`), when numba is first needed.
+    """
+    drop_stale_kernels(cache_directory(kernel))
+    announce_compiles()

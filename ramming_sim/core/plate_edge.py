@@ -27,10 +27,10 @@ edge 13 % softer at the same l_c.
 from functools import lru_cache
 import math
 
-from numba import njit
 import numpy as np
 
 from .ice import CHARACTERISTIC_PER_BREAKING
+from .jit import njit
 
 #: Poisson's ratio of the plate: 0, the rigidity E h^3 / 12 of Eq. 5
 POISSON = 0.0

@@ -9,8 +9,7 @@ call of the same steps, so the states and outputs are those of sampling one
 bit (a test compares the two campaigns).
 """
 
-from numba import njit
-
+from .jit import njit
 from .model import N_OUT, SHIP
 from .step import DONE, run_steps
 

@@ -14,8 +14,7 @@ the integer offset, so a rolled window puts every column where a window long
 enough not to roll would, to the bit.
 """
 
-from numba import njit
-
+from .jit import njit
 from .model import PLATE_BOTTOM, PLATE_EDGE, PLATE_TOP, PLATE_WINDOW_OFFSET
 
 #: m of ice left in a column that counts as crushed through (rounding of the bottom)

@@ -123,7 +123,7 @@ class Simulator:
         self.data = new_data(scenario, self.model)
         self.data.next_id[0] = first_floe_id
         self._lay_plate()
-        self._run_steps = self._run_samples = None
+        self._entries = {}
         self._mean = np.zeros(N_OUT)
         self.sample = self._make_sample(np.zeros(N_OUT), 0.0)
         self.place_ship_for_ram()
@@ -205,7 +205,7 @@ class Simulator:
     def clear_floes(self):
         """Retire every floe (the paper clears the floes of one ram before the next)."""
         for b in range(1, len(self.data.alive)):
-            retire(self.data, b)
+            self._call(retire, self.data, b)
 
     def reset(self):
         """A fresh plate with its edge at x = 0 and the ship at its ram start state.
@@ -246,6 +246,15 @@ class Simulator:
         return best
 
     # --- stepping -----------------------------------------------------------------------
+    def _call(self, kernel, *args):
+        """``kernel(*args)`` through its compiled entry point, looked up once per simulator
+        (:func:`~ramming_sim.core.compiled.entry_point`: a simulator's argument types never
+        change)."""
+        entry = self._entries.get(kernel)
+        if entry is None:
+            entry = self._entries[kernel] = entry_point(kernel, args)
+        return entry(*args)
+
     def advance(self, n_steps, thrust):
         """Run ``n_steps`` at ``thrust`` (N per m of breadth); returns the list of events."""
         events = []
@@ -254,10 +263,7 @@ class Simulator:
         total = None            # sums of the outputs over the calls, if more than one
         taken = 0
         while left > 0:
-            args = (self.model, self.data, thrust, left, self._mean)
-            if self._run_steps is None:
-                self._run_steps = entry_point(run_steps, args)
-            steps, reason = self._run_steps(*args)
+            steps, reason = self._call(run_steps, self.model, self.data, thrust, left, self._mean)
             if steps < left or total is not None:   # a birth or retirement split the run
                 total = self._mean * steps if total is None else total + self._mean * steps
             taken += steps
@@ -283,10 +289,8 @@ class Simulator:
         crack laid as :meth:`advance` does; ``sample`` is the last recorded.
         """
         thrust = float(thrust)
-        args = (self.model, self.data, thrust, int(steps), int(n_samples), self._mean, record)
-        if self._run_samples is None:
-            self._run_samples = entry_point(run_samples, args)
-        recorded = self._run_samples(*args)
+        recorded = self._call(run_samples, self.model, self.data, thrust, int(steps),
+                              int(n_samples), self._mean, record)
         events = self._take_events()
         if recorded:
             self.sample = self._make_sample(record[recorded - 1, REC_OUT:REC_FLOES], thrust)
@@ -331,8 +335,8 @@ class Simulator:
 
         When every slot is taken the oldest floe is retired first.
         """
-        return int(spawn_floe(self.model, self.data, float(x), float(z), float(length),
-                              float(thickness), float(angle)))
+        return int(self._call(spawn_floe, self.model, self.data, float(x), float(z),
+                              float(length), float(thickness), float(angle)))
 
     # --- observation --------------------------------------------------------------------
     @property

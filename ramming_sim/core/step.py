@@ -16,7 +16,6 @@ of a tuple it passes on (atomic operations, some 40 for the 20 arrays of
 and births.
 """
 
-from numba import njit
 import numpy as np
 
 from .births import break_plate, retire_far_floes
@@ -25,6 +24,7 @@ from .floe_contacts import detect_floe_contacts, floe_contact_buffers
 from .hydro import floe_forces, ship_forces
 from .ice import bearing_capacity, edge_response_time
 from .impulse import apply_impulses, correct_positions
+from .jit import njit
 from .model import (
     MAX_EVENTS,
     OUT_CAPACITY,
