@@ -307,13 +307,39 @@ def test_an_empty_output_path_is_refused(name, real_bag, capsys, monkeypatch):
     refused(capsys, argv, name.split()[1], 'an empty path')
 
 
+#: input paths -> the command line with '' for it (an option, or a positional by its metavar)
+EMPTY_INPUTS = {
+    'campaign --config': ['campaign', *QUICK['campaign'], '--config', ''],
+    'campaign --thickness-profile': ['campaign', *QUICK['campaign'], '--thickness-profile', ''],
+    'sweep --config': ['sweep', *QUICK['sweep'], '--config', ''],
+    'validate --config': ['validate', *QUICK['validate'], '--config', ''],
+    'export BAG': ['export', ''],
+    'report LOG': ['report', ''],
+}
+
+
+@pytest.mark.parametrize('name', sorted(EMPTY_INPUTS))
+def test_an_empty_input_path_is_refused(name, tmp_path, monkeypatch, capsys):
+    """``--config ''`` is no file, not the default scenario file nor no profile; ``report ''``
+    no log: before, campaign, sweep and validate ran on the default, export and report
+    said ": no such bag". Nothing is written (report would make ``_report``)."""
+    monkeypatch.chdir(tmp_path)
+    line = refused(capsys, EMPTY_INPUTS[name], name.split()[1], 'an empty path')
+    assert line == (f'ramming-sim {name.split()[0]}: {name.split()[1]}: an empty path; give a '
+                    'file or directory name')
+    assert os.listdir(tmp_path) == []
+
+
+#: the per-ram figures of a bag's report and of campaign --figures: any ram number counts
+RAM_FIGURES = ['ram1_speed_pitch.png', 'ram1_ice_force.png', 'ram1_sequence.png', 'ram1.gif',
+               'ram12_speed_pitch.png', 'ram12.gif']
 #: directory outputs -> the files each writes into its directory (report: run and per ram)
 WRITTEN_IN_DIR = {
+    'campaign --figures': RAM_FIGURES,
     'validate --out': ['validate.json', 'validate_rams.csv', 'penetration.png',
                        'max_pitch.png'],
     'report --out': ['speed_pitch.png', 'ice_force.png', 'max_pitch_scene.png',
-                     'ram1_speed_pitch.png', 'ram1_ice_force.png', 'ram1_sequence.png',
-                     'ram1.gif', 'ram12_speed_pitch.png', 'ram12.gif'],
+                     *RAM_FIGURES],
 }
 
 
@@ -346,6 +372,23 @@ def test_report_keeps_other_files_and_overwrites_only_when_asked(tmp_path, real_
     assert (out / 'speed_pitch.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
     assert sorted(os.listdir(out)) == written
     assert (out / 'notes.txt').read_text() == 'mine'
+
+
+def test_campaign_figures_keep_other_files_and_overwrite_only_when_asked(tmp_path, capsys):
+    out = tmp_path / 'figures'
+    out.mkdir()
+    (out / 'notes.txt').write_text('mine')
+    argv = ['campaign', *QUICK['campaign'], '--figures', str(out)]
+    assert main(argv) == 0
+    written = sorted(os.listdir(out))
+    assert written == ['notes.txt', 'ram1.gif', 'ram1_ice_force.png', 'ram1_sequence.png',
+                       'ram1_speed_pitch.png']
+    capsys.readouterr()
+    refused(capsys, argv, out, 'ram1.gif exists in it')
+    (out / 'ram1.gif').write_text('old')
+    assert main([*argv, '--overwrite']) == 0
+    assert (out / 'ram1.gif').read_bytes()[:6] == b'GIF89a'
+    assert sorted(os.listdir(out)) == written and (out / 'notes.txt').read_text() == 'mine'
 
 
 def test_export_overwrites_only_when_asked_and_never_its_bag(tmp_path, real_bag, capsys):

@@ -7,6 +7,7 @@ import sys
 
 import pytest
 
+from ramming_sim.cli.main import main
 from ramming_sim.core.ledger import EVENT_KINDS
 
 CLI = [sys.executable, '-m', 'ramming_sim.cli.main']
@@ -131,12 +132,76 @@ def test_a_thickness_profile_out_of_the_ice_thickness_range_is_refused(tmp_path,
     assert said in done.stderr
 
 
-def test_a_thickness_and_a_profile_together_are_refused(tmp_path):
-    path = tmp_path / 'profile.csv'
-    path.write_text('x [m],ice thickness [m]\n0,3.0\n10,4.0\n')
-    done = _run(['campaign', '--rams', '1', '--thickness', '2', '--thickness-profile',
-                 str(path)])
-    assert done.returncode == 2 and '--thickness 2 and the thickness profile' in done.stderr
+#: one ram of at most 4 s: it meets the ice (first contact at 1.4 s), run in-process
+ONE_RAM = ['campaign', '--rams', '1', '--sim-ram-time-limit', '4']
+
+
+def _campaign(capsys, *args):
+    """``ramming-sim campaign`` in-process: (exit code, stdout, stderr)."""
+    code = main([*ONE_RAM, *map(str, args)])
+    return (code, *capsys.readouterr())
+
+
+@pytest.fixture
+def profile(tmp_path):
+    """A profile of 3 m ice at the edge, 5 m 100 m on; its path."""
+    path = tmp_path / 'track.csv'
+    path.write_text('x [m],ice thickness [m]\n0,3.0\n100,5.0\n')
+    return path
+
+
+def _config(path, ice):
+    """A scenario file of the ``ice`` parameters ({name: value}); its path."""
+    path.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n'
+                    + ''.join(f'      {name}: {value}\n' for name, value in ice.items()))
+    return path
+
+
+@pytest.mark.parametrize('thickness, flag', [
+    (['--thickness', '2'], '--thickness 2'),
+    (['--ice-thickness', '2'], '--set ice.thickness or --ice-thickness'),
+    (['--set', 'ice.thickness=2'], '--set ice.thickness or --ice-thickness'),
+])
+@pytest.mark.parametrize('source', ['--thickness-profile', '--config'])
+def test_a_thickness_on_the_command_line_with_a_profile_is_refused(
+        source, thickness, flag, profile, tmp_path, capsys):
+    """The profile replaces ice.thickness: one of the two would be dropped unsaid."""
+    if source == '--config':
+        given = ['--config', _config(tmp_path / 'scenario.yaml', {'thickness_profile': profile})]
+        who = f'{given[1]} names a thickness profile, {profile} (ice.thickness_profile)'
+    else:
+        given = ['--thickness-profile', profile]
+        who = f'the command line names a thickness profile, {profile} (--thickness-profile)'
+    assert _campaign(capsys, *given, *thickness) == (
+        2, '', f'ramming-sim campaign: {flag}: {who}, which replaces ice.thickness; give one '
+        'of the two\n')
+
+
+def test_on_a_profile_the_json_and_the_table_name_it_not_the_replaced_thickness(profile,
+                                                                                capsys):
+    code, out, err = _campaign(capsys, '--thickness-profile', profile, '--json')
+    assert code == 0, err
+    result = json.loads(out)
+    assert result['thickness_profile'] == str(profile) and 'thickness_m' not in result
+    code, out, err = _campaign(capsys, '--thickness-profile', profile)
+    assert code == 0, err
+    assert out.splitlines()[0] == (f'ice thickness along the track: {profile}, thrust = '
+                                   '40 kN/m, initial speed = 5 m/s')
+
+
+def test_a_scenario_files_thickness_gives_way_to_the_profile(profile, tmp_path, capsys):
+    """Not refused, as in the sim node that reads the same file: the default file names an
+    ice.thickness beside its (empty) ice.thickness_profile, so every copy of it does."""
+    code, out, err = _campaign(capsys, '--thickness-profile', profile, '--json')
+    assert code == 0, err
+    both = _config(tmp_path / 'both.yaml', {'thickness': 2.0, 'thickness_profile': profile})
+    thin = _config(tmp_path / 'thin.yaml', {'thickness': 2.0})
+    assert _campaign(capsys, '--config', both, '--json') == (0, out, '')
+    assert _campaign(capsys, '--config', thin, '--thickness-profile', profile,
+                     '--json') == (0, out, '')
+    # a campaign in uniform 2 m ice is another one
+    assert _campaign(capsys, '--config', thin, '--json')[1].split('"rams"')[1] \
+        != out.split('"rams"')[1]
 
 
 @pytest.mark.slow

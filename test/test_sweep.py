@@ -174,6 +174,8 @@ def test_a_scenario_files_thickness_profile_is_the_ice_of_every_case(tmp_path, p
     assert main(['campaign', '--thrust', '45', '--rams', '2', '--set', 'sim.ram_time_limit=4',
                  '--config', str(profile_config), '--json']) == 0
     campaign = json.loads(capsys.readouterr().out)
+    # the campaign names its ice by the profile, the case keeps the scenario's thickness_m
+    assert campaign.pop('thickness_profile') == document['thickness_profile']
     case = document['cases'][1]
     assert {key: case[key] for key in campaign} == campaign
     _, uniform, _ = sweep(tmp_path, 'uniform', '--thrust', '35,45')

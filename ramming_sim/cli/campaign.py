@@ -5,8 +5,18 @@ ice edge, at the initial speed; the floes of the previous ram are cleared.
 The paper neglects open-water resistance, so the campaign sets
 ``ship.resistance_coefficient`` to 0 unless ``--resistance`` is given.
 The outputs are checked before the first ram (:mod:`.outputs`): an existing
-``--history`` file or ``--bag`` is refused unless ``--overwrite``; a full disk
-under ``--bag`` ends the campaign with exit 2, the bag readable up to it.
+``--history`` file or ``--bag``, or in ``--figures DIR`` any ram's figure
+(``ram<N>_speed_pitch.png``, ..., ``ram<N>.gif``, whatever N, as ``report``
+counts them: another campaign's would be mixed with this one's), is refused
+unless ``--overwrite``; other files in DIR are fine. A full disk under
+``--bag`` ends the campaign with exit 2, the bag readable up to it.
+
+On a thickness profile (``--thickness-profile``, else the ``--config`` file's
+``ice.thickness_profile``) the profile replaces ``ice.thickness``: a thickness
+on the command line too (``--thickness``, ``--ice-thickness``, ``--set
+ice.thickness``) is refused, a scenario file's is replaced, and the JSON and
+the table name the profile (``thickness_profile``, its path) in place of
+``thickness_m``.
 """
 
 import csv
@@ -17,10 +27,12 @@ import sys
 from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
-from .outputs import OutputPath, add_overwrite_argument, new_file, writable_dir
+from .outputs import add_overwrite_argument, new_file, new_files_in, writable_dir
+from .paths import PathArgument
 from .scenario_args import (
     add_resistance_argument,
     add_scenario_arguments,
+    check_no_thickness_with,
     read_profile_of,
     scenario_from_args,
     scenario_parameters,
@@ -36,14 +48,14 @@ def add_arguments(parser):
     parser.add_argument('--rams', type=int, default=5, help='number of rams (default 5)')
     add_resistance_argument(parser)
     parser.add_argument('--json', action='store_true', help='print one JSON object')
-    parser.add_argument('--history', metavar='CSV', action=OutputPath,
+    parser.add_argument('--history', metavar='CSV', action=PathArgument,
                         help='write the sampled time history')
-    parser.add_argument('--bag', metavar='DIR', action=OutputPath,
+    parser.add_argument('--bag', metavar='DIR', action=PathArgument,
                         help='write a rosbag2 MCAP bag of the run')
-    parser.add_argument('--figures', metavar='DIR', action=OutputPath,
+    parser.add_argument('--figures', metavar='DIR', action=PathArgument,
                         help="write every ram's figures (Figs. 6-8 and an animated GIF) "
                         'into DIR')
-    parser.add_argument('--thickness-profile', metavar='CSV',
+    parser.add_argument('--thickness-profile', metavar='CSV', action=PathArgument,
                         help='ice thickness along the track: x [m], ice thickness [m], or a '
                         "monitoring CSV's EM column; replaces ice.thickness (docs/model.md); "
                         "default: the scenario file's ice.thickness_profile, if any")
@@ -63,8 +75,12 @@ def campaign_scenario(args, parameters=None):
     return scenario_from_args(args, extra, parameters)
 
 
-def print_table(result, stream=sys.stdout):
-    print(f"h = {result['thickness_m']:g} m, thrust = {result['thrust_kN_per_m']:g} kN/m, "
+def print_table(result, stream=None):
+    """The campaign as text: its ice and thrust, one line per ram, the averages."""
+    stream = sys.stdout if stream is None else stream     # the one of the call, not import
+    ice = (f"ice thickness along the track: {result['thickness_profile']}"
+           if 'thickness_profile' in result else f"h = {result['thickness_m']:g} m")
+    print(f"{ice}, thrust = {result['thrust_kN_per_m']:g} kN/m, "
           f"initial speed = {result['initial_speed_m_s']:g} m/s", file=stream)
     print(f"{'ram':>4} {'arrival [m]':>12} {'penetration [m]':>16} {'max pitch [deg]':>16} "
           f"{'floes':>6} {'duration [s]':>13}", file=stream)
@@ -102,10 +118,9 @@ def run(args):
     parameters = scenario_parameters(args)
     scenario = campaign_scenario(args, parameters)
     profile, profile_path = None, thickness_profile_of(args, parameters)
-    if profile_path and args.thickness is not None:
-        print(f'ramming-sim campaign: --thickness {args.thickness:g} and the thickness profile '
-              f'{profile_path}: give one (the profile replaces ice.thickness)', file=sys.stderr)
-        return 2
+    if profile_path:
+        check_no_thickness_with(args, profile_path, None if args.thickness is None
+                                else f'--thickness {args.thickness:g}')
     if args.history and args.bag and os.path.realpath(args.history) == os.path.realpath(
             args.bag):
         print(f'ramming-sim campaign: --history and --bag are both {args.history}: give two '
@@ -116,6 +131,8 @@ def run(args):
     if args.history:
         new_file(args.history, '--history', args.overwrite)
     if args.figures:
+        from ..logs.ram_figures import FILE_PATTERNS
+        new_files_in(args.figures, '--figures', args.overwrite, patterns=FILE_PATTERNS)
         writable_dir(args.figures, '--figures')
     recorder = None
     if args.bag:
@@ -134,6 +151,9 @@ def run(args):
         if recorder is not None:
             recorder.close()
     result = campaign_summary(scenario, args.thrust, campaign)
+    if profile_path:        # the ice was the profile's, not the ice.thickness it replaces
+        del result['thickness_m']
+        result = {'thickness_profile': profile_path, **result}
     if args.history:
         write_history(args.history, campaign.history)
     if args.figures:

@@ -25,7 +25,7 @@ import time
 from ..control.autopilot import AutopilotSettings
 from ..nodes.stoppable import PARENT_VARIABLE
 from ..ros_env import ensure_ament_prefix
-from .outputs import OutputPath
+from .paths import PathArgument
 
 #: the defaults: impact speed about 5 m/s in 4 m ice; 3 rams of up to 120 s each
 THICKNESS = 4.0         # m
@@ -61,7 +61,7 @@ def add_arguments(parser):
                              f'(default {REAL_TIME_FACTOR:g})')
     parser.add_argument('--backing-distance', type=float, default=BACKING_DISTANCE,
                         help=f'autopilot backing distance [m] (default {BACKING_DISTANCE:g})')
-    parser.add_argument('--runs', default='runs', metavar='DIR', action=OutputPath,
+    parser.add_argument('--runs', default='runs', metavar='DIR', action=PathArgument,
                         help='parent of the run directory runs/<timestamp> (default runs)')
     parser.add_argument('--timeout', type=float, default=TIMEOUT,
                         help=f'wall seconds allowed for the rams (default {TIMEOUT:g})')

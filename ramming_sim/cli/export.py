@@ -11,12 +11,14 @@ import sys
 from ..logs.bag_reader import mcap_path
 from ..logs.monitoring import write_csv
 from ..logs.shiplog import from_bag
-from .outputs import OutputPath, add_overwrite_argument, new_file
+from .outputs import add_overwrite_argument, new_file
+from .paths import PathArgument
 
 
 def add_arguments(parser):
-    parser.add_argument('bag', help='bag directory or .mcap file')
-    parser.add_argument('-o', '--output', default='-', metavar='CSV', action=OutputPath,
+    parser.add_argument('bag', metavar='BAG', action=PathArgument,
+                        help='bag directory or .mcap file')
+    parser.add_argument('-o', '--output', default='-', metavar='CSV', action=PathArgument,
                         help='CSV file to write (default: standard output)')
     add_overwrite_argument(parser)
 

@@ -7,7 +7,7 @@ rclpy or the compiled core), so ``--help`` and each command start fast.
 Bad input and unusable files exit with code 2 and a one-line reason, never a
 traceback: a :class:`~ramming_sim.params.ParameterError`, a
 :class:`~ramming_sim.user_error.UserError` (unreadable bag or CSV, bad flag,
-unwritable output, empty output path, full disk) or an ``OSError`` of a
+unwritable output, empty path, full disk) or an ``OSError`` of a
 file, all turned into that line here, the parser's own included.
 """
 
@@ -51,7 +51,7 @@ def main(argv=None):
     from ..user_error import UserError
     try:
         args = parser.parse_args(argv)
-    except UserError as error:      # an argument's own check (outputs.OutputPath)
+    except UserError as error:      # an argument's own check (paths.PathArgument)
         return refuse(f'ramming-sim {command}', error)
     if args.command is None:
         parser.print_help()

@@ -7,11 +7,10 @@ input) and a place where no file can be created; :func:`new_files_in`
 refuses a directory that already holds a file the command would write into
 it; :func:`writable_dir` creates a directory and proves it writable. They
 raise a :class:`~ramming_sim.user_error.UserError` naming the flag and the
-path. Every output flag parses with :class:`OutputPath`, which refuses an
-empty path (``--out ''``), that would otherwise read as no output at all.
+path. Every output flag parses with :class:`~.paths.PathArgument`, which refuses
+an empty path (``--out ''``), that would otherwise read as no output at all.
 """
 
-import argparse
 import os
 import re
 import tempfile
@@ -23,19 +22,6 @@ OVERWRITE_HELP = 'replace existing output files (without it they are refused)'
 
 def add_overwrite_argument(parser):
     parser.add_argument('--overwrite', action='store_true', help=OVERWRITE_HELP)
-
-
-class OutputPath(argparse.Action):
-    """``action=`` of a flag that names an output file or directory: an empty one is refused.
-
-    It raises the :class:`UserError` out of the parser (argparse would print its usage
-    too), and :func:`ramming_sim.cli.main.main` makes it the usual one line and exit 2.
-    """
-
-    def __call__(self, parser, namespace, value, option_string=None):
-        if not value:
-            raise UserError(f'{option_string}: an empty path; give a file or directory name')
-        setattr(namespace, self.dest, value)
 
 
 def _probe(directory, flag, path):

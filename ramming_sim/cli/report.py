@@ -18,17 +18,18 @@ CSV log has none. Other files in DIR are fine.
 """
 
 import os
-import re
 import sys
 
 from ..logs import report
 from ..user_error import UserError
-from .outputs import OutputPath, add_overwrite_argument, new_files_in, writable_dir
+from .outputs import add_overwrite_argument, new_files_in, writable_dir
+from .paths import PathArgument
 
 
 def add_arguments(parser):
-    parser.add_argument('log', help='bag directory, .mcap file or monitoring .csv')
-    parser.add_argument('--out', metavar='DIR', action=OutputPath,
+    parser.add_argument('log', metavar='LOG', action=PathArgument,
+                        help='bag directory, .mcap file or monitoring .csv')
+    parser.add_argument('--out', metavar='DIR', action=PathArgument,
                         help='directory for the PNG figures (default: <LOG>_report)')
     parser.add_argument('--measured', action='store_true',
                         help="set the paper's measured Table 3 beside the simulated one")
@@ -43,10 +44,7 @@ def out_files(log_path):
     """
     from ..logs import plots, ram_figures
     names = tuple(plots.FILES.values())
-    if report.is_monitoring_csv(log_path):
-        return names, ()
-    return names, tuple(re.escape(pattern).replace(re.escape('{}'), '[0-9]+')
-                        for pattern in ram_figures.FILES.values())
+    return names, () if report.is_monitoring_csv(log_path) else ram_figures.FILE_PATTERNS
 
 
 def run(args):

@@ -4,6 +4,8 @@ from .. import node_settings
 from ..models import DEFAULT_MODEL, PRESETS
 from ..params import GROUPS, ParameterError, limit_of, names
 from ..scenario_file import DEFAULT_FILE, load_scenario, read_parameters
+from ..user_error import UserError
+from .paths import PathArgument
 
 
 def flag_of(name):
@@ -14,7 +16,7 @@ def flag_of(name):
 def add_scenario_arguments(parser):
     """``--config FILE``, ``--set NAME=VALUE`` and one flag per parameter."""
     group = parser.add_argument_group('scenario (defaults: config/shirase_ii.yaml)')
-    group.add_argument('--config', metavar='FILE',
+    group.add_argument('--config', metavar='FILE', action=PathArgument,
                        help='scenario file in the ros__parameters form')
     group.add_argument('--model', choices=sorted(PRESETS), default=None,
                        help="model preset (docs/model.md); default: the file's model: key, "
@@ -104,6 +106,25 @@ def read_profile_of(args, path, snow):
     return read_thickness_profile(
         path, '--thickness-profile' if getattr(args, 'thickness_profile', None)
         else f'{args.config or "the scenario file"}: ice.thickness_profile:', snow)
+
+
+def check_no_thickness_with(args, path, flag=None):
+    """Refuse an ice thickness the command line gives beside the thickness profile ``path``
+    (:func:`thickness_profile_of`), which replaces ``ice.thickness``: one of the two would be
+    dropped unsaid. ``flag`` names the command's own way of giving one (``--thickness``,
+    ``--vary ice.thickness``), if it gave one; ``--set ice.thickness`` and
+    ``--ice-thickness`` are looked for here. A scenario file's ``ice.thickness`` is not
+    refused: the profile replaces it, as in the sim node that reads the same file (which
+    names both: the default file's ``thickness: 4.0`` beside ``thickness_profile: ''``).
+    """
+    if flag is None and 'ice.thickness' in named_on_command_line(args):
+        flag = '--set ice.thickness or --ice-thickness'
+    if flag is not None:
+        who, name = (('the command line', '--thickness-profile')
+                     if getattr(args, 'thickness_profile', None)
+                     else (args.config or 'the scenario file', 'ice.thickness_profile'))
+        raise UserError(f'{flag}: {who} names a thickness profile, {path} ({name}), which '
+                        'replaces ice.thickness; give one of the two')
 
 
 def model_of(args, parameters=None):

@@ -24,11 +24,13 @@ from ..batch.runner import run_cases
 from ..batch.table import monte_carlo_spread, table_paths, write_table
 from ..params import check_ram_thrust
 from .campaign import campaign_scenario
-from .outputs import OutputPath, add_overwrite_argument, new_file
+from .outputs import add_overwrite_argument, new_file
+from .paths import PathArgument
 from .scenario_args import (
     add_pool_arguments,
     add_resistance_argument,
     add_scenario_arguments,
+    check_no_thickness_with,
     named_on_command_line,
     read_profile_of,
     scenario_parameters,
@@ -52,7 +54,7 @@ def add_arguments(parser):
                              '(repeatable; out-of-range draws are drawn again)')
     parser.add_argument('--samples', type=int, help='Monte Carlo samples (with --vary)')
     parser.add_argument('--seed', type=int, default=0, help='Monte Carlo seed (default 0)')
-    parser.add_argument('--out', metavar='PREFIX', action=OutputPath,
+    parser.add_argument('--out', metavar='PREFIX', action=PathArgument,
                         help='write PREFIX.json and PREFIX.csv')
     add_overwrite_argument(parser)
     parser.add_argument('--json', action='store_true', help='print the JSON table')
@@ -105,17 +107,6 @@ def _single(flag, values):
     return None if values is None else values[0]
 
 
-def _check_profile(args, path, thickness, fixed, varied):
-    """Refuse a thickness set or drawn as well as the profile ``path``, which replaces it."""
-    flag = ('--thickness' if thickness is not None
-            else '--vary ice.thickness' if 'ice.thickness' in varied
-            else '--set ice.thickness or --ice-thickness' if 'ice.thickness' in fixed else None)
-    if flag is not None:
-        raise BatchInputError(f'{flag}: {args.config or "the scenario file"} names a thickness '
-                              f'profile, {path} (ice.thickness_profile), which replaces '
-                              'ice.thickness; give one of the two')
-
-
 def _on_profile(args, path, cases):
     """``cases`` on the thickness profile ``path``, read once per snow depth among them (a
     monitoring CSV's EM readings are snow + ice: each case takes its own snow off)."""
@@ -145,7 +136,10 @@ def build_cases(args):
     distributions = [parse_vary(text) for text in args.vary]
     profile = thickness_profile_of(args, parameters)
     if profile:
-        _check_profile(args, profile, thickness, fixed, [d.name for d in distributions])
+        given = ('--thickness' if thickness is not None
+                 else '--vary ice.thickness' if 'ice.thickness' in [d.name for d in distributions]
+                 else None)
+        check_no_thickness_with(args, profile, given)
     if not distributions:
         cases, monte_carlo = grid_cases(base, thickness, thrust, args.rams), None
     else:

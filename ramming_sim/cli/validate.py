@@ -38,7 +38,8 @@ from ..batch.validation import (
     trends,
 )
 from .campaign import campaign_scenario
-from .outputs import OutputPath, add_overwrite_argument, new_files_in
+from .outputs import add_overwrite_argument, new_files_in
+from .paths import PathArgument
 from .scenario_args import (
     add_pool_arguments,
     add_resistance_argument,
@@ -78,7 +79,7 @@ def add_arguments(parser):
                              '"Snow"; 0, or --set ice.snow_thickness=0: bare ice)')
     add_resistance_argument(parser)
     add_pool_arguments(parser)
-    parser.add_argument('--out', metavar='DIR', action=OutputPath,
+    parser.add_argument('--out', metavar='DIR', action=PathArgument,
                         help=f'write {JSON_FILE}, {CSV_FILE} and the PNG figures into DIR')
     add_overwrite_argument(parser)
     parser.add_argument('--json', action='store_true', help='print the JSON document')

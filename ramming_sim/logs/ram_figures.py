@@ -14,6 +14,7 @@ ram). Matplotlib Agg; only the commands that draw import this module.
 
 import math
 import os
+import re
 
 import matplotlib
 
@@ -46,6 +47,10 @@ PLATE_BEYOND = 200.0
 MAX_GIF_FRAMES, GIF_DPI = 150, 60
 FILES = {'speed_pitch': 'ram{}_speed_pitch.png', 'ice_force': 'ram{}_ice_force.png',
          'sequence': 'ram{}_sequence.png', 'animation': 'ram{}.gif'}
+#: :data:`FILES` as regular expressions of a whole name, whatever the ram number: the
+#: names ``report`` and ``campaign --figures`` refuse to replace in their directory
+FILE_PATTERNS = tuple(re.escape(name).replace(re.escape('{}'), '[0-9]+')
+                      for name in FILES.values())
 
 
 def mark_events(ax, events):
