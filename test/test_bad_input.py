@@ -307,6 +307,24 @@ def test_an_empty_output_path_is_refused(name, real_bag, capsys, monkeypatch):
     refused(capsys, argv, name.split()[1], 'an empty path')
 
 
+@pytest.mark.parametrize('first, second', [('--history', '--bag'), ('--history', '--figures'),
+                                           ('--bag', '--figures')])
+def test_two_campaign_outputs_on_one_path_are_refused_before_any_ram(first, second, tmp_path,
+                                                                     capsys):
+    """A history CSV where the bag goes, or figures inside the bag, would spoil both."""
+    same = tmp_path / 'out'
+    refused(capsys, ['campaign', *QUICK['campaign'], first, same, second, tmp_path / '.' / 'out'],
+            first, second, 'give two paths')
+    assert not same.exists()
+
+
+def test_an_empty_scheduler_address_is_refused(capsys):
+    """``--scheduler ''`` is no address: it may not start a local Dask cluster instead."""
+    for command in ('sweep', 'validate'):
+        refused(capsys, [command, *QUICK[command], '--scheduler', ''], '--scheduler',
+                'an empty address')
+
+
 #: input paths -> the command line with '' for it (an option, or a positional by its metavar)
 EMPTY_INPUTS = {
     'campaign --config': ['campaign', *QUICK['campaign'], '--config', ''],

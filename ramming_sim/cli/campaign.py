@@ -21,13 +21,12 @@ the table name the profile (``thickness_profile``, its path) in place of
 
 import csv
 import json
-import os
 import sys
 
 from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
-from .outputs import add_overwrite_argument, new_file, new_files_in, writable_dir
+from .outputs import add_overwrite_argument, distinct, new_file, new_files_in, writable_dir
 from .paths import PathArgument
 from .scenario_args import (
     add_resistance_argument,
@@ -121,11 +120,7 @@ def run(args):
     if profile_path:
         check_no_thickness_with(args, profile_path, None if args.thickness is None
                                 else f'--thickness {args.thickness:g}')
-    if args.history and args.bag and os.path.realpath(args.history) == os.path.realpath(
-            args.bag):
-        print(f'ramming-sim campaign: --history and --bag are both {args.history}: give two '
-              'paths', file=sys.stderr)
-        return 2
+    distinct(('--history', args.history), ('--bag', args.bag), ('--figures', args.figures))
     if profile_path:
         profile = read_profile_of(args, profile_path, scenario.ice.snow_thickness)
     if args.history:

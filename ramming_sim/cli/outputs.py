@@ -5,7 +5,8 @@ silently replace a file, loses work or a record. :func:`new_file` refuses
 an existing file unless ``--overwrite`` is given (never the command's own
 input) and a place where no file can be created; :func:`new_files_in`
 refuses a directory that already holds a file the command would write into
-it; :func:`writable_dir` creates a directory and proves it writable. They
+it; :func:`distinct` refuses two outputs on one path; :func:`writable_dir`
+creates a directory and proves it writable. They
 raise a :class:`~ramming_sim.user_error.UserError` naming the flag and the
 path. Every output flag parses with :class:`~.paths.PathArgument`, which refuses
 an empty path (``--out ''``), that would otherwise read as no output at all.
@@ -74,6 +75,16 @@ def new_files_in(directory, flag, overwrite=False, names=(), patterns=()):
         if not overwrite:
             raise UserError(f'{flag} {directory}: {name} exists in it; refusing to overwrite '
                             'it (--overwrite replaces it)')
+
+
+def distinct(*outputs):
+    """Refuse two of ``outputs`` ((flag, path) pairs, a path None if not given) on one path:
+    each would overwrite or fill the other's (a CSV where the bag goes, figures in it)."""
+    given = [(flag, path) for flag, path in outputs if path]
+    for k, (flag, path) in enumerate(given):
+        for other, other_path in given[k + 1:]:
+            if os.path.realpath(path) == os.path.realpath(other_path):
+                raise UserError(f'{flag} and {other} are both {path}: give two paths')
 
 
 def writable_dir(path, flag):

@@ -5,7 +5,7 @@ from ..models import DEFAULT_MODEL, PRESETS
 from ..params import GROUPS, ParameterError, limit_of, names
 from ..scenario_file import DEFAULT_FILE, load_scenario, read_parameters
 from ..user_error import UserError
-from .paths import PathArgument
+from .paths import AddressArgument, PathArgument
 
 
 def flag_of(name):
@@ -148,5 +148,5 @@ def add_resistance_argument(parser):
 def add_pool_arguments(parser):
     """``--jobs`` and ``--scheduler`` of the commands that run many rams (batch/runner.py)."""
     parser.add_argument('--jobs', type=int, help='local worker processes (default 1)')
-    parser.add_argument('--scheduler', metavar='ADDRESS',
+    parser.add_argument('--scheduler', metavar='ADDRESS', action=AddressArgument,
                         help='run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786')
