@@ -57,13 +57,18 @@ def entry_point(dispatcher, args):
     if entry is None:
         entry = native.kernel(qualified_name(dispatcher), repr(key[1]))
         if entry is None:
-            from numba import typeof
-            signature = tuple(typeof(a) for a in args)
-            if signature not in dispatcher.overloads:
-                dispatcher.compile(signature)
-            entry = dispatcher.overloads[signature].entry_point
+            entry = dispatcher.overloads[numba_signature(dispatcher, args)].entry_point
         _ENTRIES[key] = entry
     return entry
+
+
+def numba_signature(dispatcher, args):
+    """numba's types of ``args``, its kernel for them loaded from its cache or compiled."""
+    from numba import typeof
+    signature = tuple(typeof(a) for a in args)
+    if signature not in dispatcher.overloads:
+        dispatcher.compile(signature)
+    return signature
 
 
 def qualified_name(kernel):

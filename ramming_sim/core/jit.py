@@ -18,8 +18,8 @@ _numba_ready = False
 
 
 def _use_numba(dispatcher):
-    """Once, at the first of the core's ``dispatcher`` made: the stale-cache check of the
-    core, and Deferred typed as its kernel."""
+    """Once, when the first of the core's dispatchers (``dispatcher``) is made: the core's
+    stale-cache check, and numba told to type a Deferred as its dispatcher."""
     global _numba_ready
     if _numba_ready:
         return

@@ -18,16 +18,11 @@ import warnings
 
 
 def compile_kernels():
-    """Load or compile every kernel that Python calls, with the types a run passes them."""
-    import numpy as np
-
-    from ..params import Scenario
-    from .samples import REC_FIELDS
-    from .simulator import Simulator
-    sim = Simulator(Scenario())
-    sim.clear_floes()
-    sim.advance(1, 0.0)
-    sim.advance_samples(1, 1, 0.0, np.empty((1, REC_FIELDS)))
+    """Load every kernel that Python calls, with the types a run passes them (the native
+    ones, else numba's from its cache, compiled if need be), for this process's simulators."""
+    from .compiled import entry_point
+    for kernel, args in kernel_arguments().items():
+        entry_point(kernel, args)
 
 
 def kernel_arguments():
@@ -53,13 +48,8 @@ def kernel_arguments():
 
 def numba_signatures(arguments):
     """numba's kernels for ``arguments`` (loaded from its cache, else compiled): their types."""
-    from numba import typeof
-    signatures = {}
-    for kernel, args in arguments.items():
-        signature = tuple(typeof(a) for a in args)
-        kernel.compile(signature)
-        signatures[kernel] = signature
-    return signatures
+    from .compiled import numba_signature
+    return {kernel: numba_signature(kernel, args) for kernel, args in arguments.items()}
 
 
 def build_native(arguments, signatures):
@@ -106,7 +96,6 @@ def main():
     start = time.perf_counter()
     arguments = kernel_arguments()
     signatures = numba_signatures(arguments)
-    compile_kernels()
     print(f'ramming_sim: physics kernels ready in {cache_directory(run_steps)} '
           f'({time.perf_counter() - start:.1f} s)', flush=True)
     start = time.perf_counter()
