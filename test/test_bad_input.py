@@ -386,6 +386,7 @@ def test_report_keeps_other_files_and_overwrites_only_when_asked(tmp_path, real_
     capsys.readouterr()
     refused(capsys, ['report', real_bag.parent, '--out', out], 'exists in it')
     (out / 'speed_pitch.png').write_text('old')
+    (out / 'ram9_ice_force.png').write_text('a ram the bag does not have')
     assert main(['report', str(real_bag.parent), '--out', str(out), '--overwrite']) == 0
     assert (out / 'speed_pitch.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
     assert sorted(os.listdir(out)) == written
@@ -404,6 +405,9 @@ def test_campaign_figures_keep_other_files_and_overwrite_only_when_asked(tmp_pat
     capsys.readouterr()
     refused(capsys, argv, out, 'ram1.gif exists in it')
     (out / 'ram1.gif').write_text('old')
+    # a longer run's ram 7 is not this run's: --overwrite leaves only this run's figures
+    (out / 'ram7_speed_pitch.png').write_text('old')
+    (out / 'ram7.gif').write_text('old')
     assert main([*argv, '--overwrite']) == 0
     assert (out / 'ram1.gif').read_bytes()[:6] == b'GIF89a'
     assert sorted(os.listdir(out)) == written and (out / 'notes.txt').read_text() == 'mine'

@@ -335,7 +335,7 @@ def test_unwritable_out_is_refused_before_any_ram(tmp_path):
     code, stdout, stderr = validate('--out', str(blocker / 'figures'))
     assert code == 2 and stdout == ''
     assert stderr.startswith(f'ramming-sim validate: --out {blocker / "figures"}: cannot '
-                             'write there')
+                             'create the directory')
     assert stderr.count('\n') == 1
 
 

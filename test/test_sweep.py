@@ -174,9 +174,10 @@ def test_a_scenario_files_thickness_profile_is_the_ice_of_every_case(tmp_path, p
     assert main(['campaign', '--thrust', '45', '--rams', '2', '--set', 'sim.ram_time_limit=4',
                  '--config', str(profile_config), '--json']) == 0
     campaign = json.loads(capsys.readouterr().out)
-    # the campaign names its ice by the profile, the case keeps the scenario's thickness_m
+    # both name their ice by the profile: no thickness_m (the campaign), None (a case)
     assert campaign.pop('thickness_profile') == document['thickness_profile']
     case = document['cases'][1]
+    assert 'thickness_m' not in campaign and case['thickness_m'] is None
     assert {key: case[key] for key in campaign} == campaign
     _, uniform, _ = sweep(tmp_path, 'uniform', '--thrust', '35,45')
     assert uniform['cases'][1]['rams'] != case['rams']

@@ -27,18 +27,21 @@ def run_case(case):
     """One campaign -> its summary dict, plus the case index, its values and any error.
 
     A numerically unstable case is a result (its ``error`` says why), not an
-    exception, so one bad case does not lose the others of a sweep.
+    exception, so one bad case does not lose the others of a sweep. On a
+    thickness profile ``thickness_m`` is None: the scenario's ``ice.thickness``
+    was replaced by the profile (the sweep's document names it), not used.
     """
     row = {'case': case.index, 'values': dict(case.values), 'error': None}
     try:
         campaign = run_campaign(case.scenario, case.thrust_kn * 1e3, case.rams,
                                 profile=case.profile)
     except NumericalInstabilityError as error:
-        row.update(thickness_m=case.scenario.ice.thickness, thrust_kN_per_m=case.thrust_kn,
+        row.update(thrust_kN_per_m=case.thrust_kn,
                    initial_speed_m_s=case.scenario.sim.initial_speed, rams=[],
                    avg_penetration_m=None, avg_max_pitch_deg=None, error=str(error))
-        return row
-    row.update(campaign_summary(case.scenario, case.thrust_kn, campaign))
+    else:
+        row.update(campaign_summary(case.scenario, case.thrust_kn, campaign))
+    row['thickness_m'] = None if case.profile is not None else case.scenario.ice.thickness
     return row
 
 

@@ -1,7 +1,8 @@
 """The sweep table: JSON (every campaign in full) and CSV (one row per case).
 
-CSV columns: ``case``, ``thickness_m``, ``thrust_kN_per_m``, one column per
-varied parameter (its dotted name), ``avg_penetration_m`` (rams 2..n, as the
+CSV columns: ``case``, ``thickness_m`` (empty on a thickness profile),
+``thrust_kN_per_m``, one column per varied parameter (its dotted name),
+``avg_penetration_m`` (rams 2..n, as the
 campaign reports it), ``avg_max_pitch_deg``, ``penetration_m_ram2`` ..
 ``penetration_m_ramN`` (ram 1 has no previous arrival, so no penetration),
 ``timed_out_rams`` and ``error`` (empty unless the case was unstable).

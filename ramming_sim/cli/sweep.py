@@ -163,8 +163,8 @@ def print_table(document, stream=None):
     """The table as text: one line per case, then the Monte Carlo spread if any."""
     stream = sys.stdout if stream is None else stream
     if 'thickness_profile' in document:
-        print(f"ice thickness along the track: {document['thickness_profile']} (h [m] is "
-              "the scenario's ice.thickness, which the profile replaces)", file=stream)
+        print(f"ice thickness along the track: {document['thickness_profile']} (it replaces "
+              "the scenario's ice.thickness: no h [m])", file=stream)
     rows = document['cases']
     varied = sorted({name for row in rows for name in row['values']} - {'ice.thickness'})
     print(f"{'case':>5} {'h [m]':>7} {'thrust':>7} "
@@ -172,7 +172,8 @@ def print_table(document, stream=None):
           + f" {'avg pen. [m]':>13} {'avg pitch [deg]':>16}", file=stream)
     for row in rows:
         note = f"  {row['error']}" if row['error'] else ''
-        print(f"{row['case']:>5} {row['thickness_m']:>7g} {row['thrust_kN_per_m']:>7g} "
+        print(f"{row['case']:>5} {_number(row['thickness_m'], 'g'):>7} "
+              f"{row['thrust_kN_per_m']:>7g} "
               + ''.join(f"{row['values'][name]:>24.6g}" for name in varied)
               + f" {_number(row['avg_penetration_m'], '.2f'):>13}"
               f" {_number(row['avg_max_pitch_deg'], '.2f'):>16}{note}", file=stream)

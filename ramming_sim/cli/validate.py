@@ -38,7 +38,7 @@ from ..batch.validation import (
     trends,
 )
 from .campaign import campaign_scenario
-from .outputs import add_overwrite_argument, new_files_in
+from .outputs import add_overwrite_argument, new_files_in, writable_dir
 from .paths import PathArgument
 from .scenario_args import (
     add_pool_arguments,
@@ -95,21 +95,6 @@ def out_files():
     return (JSON_FILE, CSV_FILE) + tuple(file_name for *_, file_name in FIGURES.values())
 
 
-def _check_out(path, overwrite):
-    """Create ``--out DIR`` now, so an unwritable one, or one that holds a file of
-    :func:`out_files` (unless ``overwrite``), is refused before any ram runs."""
-    try:
-        os.makedirs(path, exist_ok=True)
-        probe = os.path.join(path, f'.{JSON_FILE}.probe')
-        with open(probe, 'w', encoding='utf-8'):
-            pass
-        os.remove(probe)
-    except OSError as error:
-        raise BatchInputError(f'--out {path}: cannot write there ({error.strerror}); '
-                              'give a writable directory') from None
-    new_files_in(path, '--out', overwrite, names=out_files())
-
-
 def _check_no_profile(args, parameters):
     """Refuse a scenario file that names ``ice.thickness_profile``: each ram's thickness is
     drawn from its band, so the profile would be dropped unsaid."""
@@ -146,7 +131,9 @@ def validate(args):
     base = protocol_base(campaign_scenario(args, parameters), model, args.snow_fraction,
                          'ice.snow_thickness' in chosen)
     if args.out is not None:
-        _check_out(args.out, args.overwrite)
+        # before any ram: an --out that cannot be written, or holds a file of ours
+        new_files_in(args.out, '--out', args.overwrite, names=out_files())
+        writable_dir(args.out, '--out')
     rams = draw_protocol(bands, base, args.samples, args.seed, args.snow_fraction)
     rows = run_cases(rams, jobs=args.jobs or 1, scheduler=args.scheduler,
                      progress=not args.no_progress, worker=run_band_ram)

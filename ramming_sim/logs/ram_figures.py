@@ -244,8 +244,23 @@ def animate(view, path, max_frames=MAX_GIF_FRAMES):
 
 
 def write_all(views, out_dir):
-    """:func:`write` for every view; the paths written, in order."""
-    return [path for view in views for path in write(view, out_dir).values()]
+    """:func:`write` for every view; the paths written, in order.
+
+    Any other file of :data:`FILE_PATTERNS` in ``out_dir`` is then removed: a
+    ram this run does not have (a longer run's ram 5, or the scenes of a ram
+    drawn without frames) would otherwise sit beside this run's figures as if
+    it were one of them. The commands refuse such files unless told to
+    overwrite (:func:`~ramming_sim.cli.outputs.new_files_in`), and the
+    removal comes after the new figures are written.
+    """
+    paths = [path for view in views for path in write(view, out_dir).values()]
+    written = {os.path.basename(path) for path in paths}
+    for name in os.listdir(out_dir):
+        if name not in written and any(re.fullmatch(p, name) for p in FILE_PATTERNS):
+            path = os.path.join(out_dir, name)
+            if os.path.isfile(path):
+                os.remove(path)
+    return paths
 
 
 def write(view, out_dir, max_frames=MAX_GIF_FRAMES):
