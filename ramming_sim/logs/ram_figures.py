@@ -246,14 +246,18 @@ def animate(view, path, max_frames=MAX_GIF_FRAMES):
 def write_all(views, out_dir):
     """:func:`write` for every view; the paths written, in order.
 
-    Any other file of :data:`FILE_PATTERNS` in ``out_dir`` is then removed: a
-    ram this run does not have (a longer run's ram 5, or the scenes of a ram
-    drawn without frames) would otherwise sit beside this run's figures as if
-    it were one of them. The commands refuse such files unless told to
-    overwrite (:func:`~ramming_sim.cli.outputs.new_files_in`), and the
-    removal comes after the new figures are written.
+    When there are views, any other file of :data:`FILE_PATTERNS` in
+    ``out_dir`` is then removed: a ram this run does not have (a longer run's
+    ram 5, or the scenes of a ram drawn without frames) would otherwise sit
+    beside this run's figures as if it were one of them. The commands refuse
+    such files unless told to overwrite
+    (:func:`~ramming_sim.cli.outputs.new_files_in`), and the removal comes
+    after the new figures are written. No views (a monitoring CSV's report,
+    which draws no ram's figures) leave the directory's alone.
     """
     paths = [path for view in views for path in write(view, out_dir).values()]
+    if not paths:
+        return paths
     written = {os.path.basename(path) for path in paths}
     for name in os.listdir(out_dir):
         if name not in written and any(re.fullmatch(p, name) for p in FILE_PATTERNS):
