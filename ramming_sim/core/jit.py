@@ -49,6 +49,9 @@ class Deferred:
         """numba's dispatcher of this kernel (numba imported, the cache checked, at the first)."""
         if self._dispatcher is None:
             from numba import njit as numba_njit
+
+            from .kernel_cache import stamp_with_digest
+            stamp_with_digest()
             self._dispatcher = numba_njit(**self._options)(self.py_func)
             _use_numba(self._dispatcher)
         return self._dispatcher
@@ -64,6 +67,9 @@ class Deferred:
 
 if native.NATIVE is None:
     from numba import njit
+
+    from .kernel_cache import stamp_with_digest
+    stamp_with_digest()
 else:
     def njit(**options):
         """A decorator that makes a :class:`Deferred` kernel with numba's ``options``."""

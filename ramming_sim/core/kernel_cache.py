@@ -5,13 +5,17 @@ core's ``__pycache__``, else, when the install is read-only, in a per-user
 directory (``~/.cache/numba/core_<hash>``); :func:`cache_directory` asks
 numba which, so every rule here applies wherever the cache is.
 
-Numba keys each cached function on its own source file only, but the step
+Numba stamps each cached function with its own source file only, but the step
 inlines kernels from other files (``contact.py`` into ``step.py``): after an
 edit of ``contact.py`` alone, ``run_steps`` would load the code compiled from
-the old ``contact.py``, silently. So the core keeps a digest of all its
-sources next to the cache; before numba first loads a kernel (:func:`prepare`),
-if the digest differs, every cached kernel is deleted and compiled again on
-first use. Failing to write is ignored (numba then compiles without caching).
+the old ``contact.py``, silently. So each core kernel's stamp also carries the
+digest of all the core's sources as the process imported them
+(:func:`stamp_with_digest`): numba takes no code compiled from other sources,
+not even code that a process which imported the sources before an edit
+compiles and stores after it. And the core keeps that digest next to the
+cache; before numba first loads a kernel (:func:`prepare`), if it differs,
+every cached kernel is deleted (files that no process of these sources would
+take). Failing to write is ignored (numba then compiles without caching).
 
 Installing the package compiles the kernels (:mod:`ramming_sim.core.precompile`),
 and a run takes them from the native module (:mod:`~ramming_sim.core.native`)
@@ -24,12 +28,51 @@ source, a read-only install whose per-user cache is empty, a new
 from pathlib import Path
 import sys
 
-from .sources import CORE, sources_digest
+from .sources import CORE, IMPORTED, sources_digest
 
 STAMP = 'core_sources.sha256'
 KERNEL_FILES = ('*.nbi', '*.nbc')     # numba's index and data files
 NOTICE = ('ramming_sim: compiling the physics kernels, a minute or two, once '
           '(numba cache: {})')
+
+
+#: {core directory: the digest that its kernels' source stamps carry in this process}
+_DIGESTS = {}
+
+
+def stamp_with_digest(core=CORE, digest=IMPORTED):
+    """Put ``digest`` (that of the sources this process imported) into the source stamp of
+    every kernel of ``core`` that numba caches or loads from now on.
+
+    Called before the first of the core's kernels is made a numba dispatcher
+    (:mod:`~ramming_sim.core.jit`): numba takes a kernel's stamp when it
+    makes the dispatcher, and loads cached code only where the stored stamp
+    is equal. Where the cache is does not change.
+    """
+    if not _DIGESTS:
+        _add_locators()
+    _DIGESTS[Path(core).resolve()] = digest
+
+
+def _add_locators():
+    """numba's locators of the cache of a source file, for the files of :data:`_DIGESTS`
+    with the digest in their stamp, ahead of numba's own (which serve every other file)."""
+    from numba.core import caching
+
+    class DigestStamp:
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if Path(py_file).resolve().parent not in _DIGESTS:
+                return None
+            return super().from_function(py_func, py_file)
+
+        def get_source_stamp(self):
+            return super().get_source_stamp(), _DIGESTS[Path(self._py_file).resolve().parent]
+
+    caching.CacheImpl._locator_classes[:0] = [
+        type(f'Digest{base.__name__}', (DigestStamp, base), {})
+        for base in (caching.UserProvidedCacheLocator, caching.InTreeCacheLocator,
+                     caching.UserWideCacheLocator)]
 
 
 def cache_directory(kernel):

@@ -17,3 +17,8 @@ def sources_digest(core=CORE):
     for path in sorted(core.glob('*.py')):
         digest.update(path.name.encode() + b'\0' + path.read_bytes())
     return digest.hexdigest()
+
+
+#: the digest of the sources as this process imported them (the core's first import
+#: takes it): what its compiled kernels are compiled from
+IMPORTED = sources_digest()
