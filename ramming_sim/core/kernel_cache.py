@@ -36,6 +36,8 @@ NOTICE = ('ramming_sim: compiling the physics kernels, a minute or two, once '
           '(numba cache: {})')
 
 
+#: numba's locators of a source file's cache that :func:`_add_locators` extends, in its order
+LOCATORS = ('UserProvidedCacheLocator', 'InTreeCacheLocator', 'UserWideCacheLocator')
 #: {core directory: the digest that its kernels' source stamps carry in this process}
 _DIGESTS = {}
 
@@ -56,8 +58,15 @@ def stamp_with_digest(core=CORE, digest=IMPORTED):
 
 def _add_locators():
     """numba's locators of the cache of a source file, for the files of :data:`_DIGESTS`
-    with the digest in their stamp, ahead of numba's own (which serve every other file)."""
+    with the digest in their stamp, ahead of numba's own (which serve every other file).
+
+    They extend numba's internals (0.68); a numba without them keeps its own stamps
+    and the digest check of :func:`prepare` (``test_kernel_cache.py`` fails then).
+    """
     from numba.core import caching
+    classes = getattr(getattr(caching, 'CacheImpl', None), '_locator_classes', None)
+    if classes is None or not all(hasattr(caching, name) for name in LOCATORS):
+        return
 
     class DigestStamp:
         @classmethod
@@ -69,10 +78,8 @@ def _add_locators():
         def get_source_stamp(self):
             return super().get_source_stamp(), _DIGESTS[Path(self._py_file).resolve().parent]
 
-    caching.CacheImpl._locator_classes[:0] = [
-        type(f'Digest{base.__name__}', (DigestStamp, base), {})
-        for base in (caching.UserProvidedCacheLocator, caching.InTreeCacheLocator,
-                     caching.UserWideCacheLocator)]
+    classes[:0] = [type(f'Digest{name}', (DigestStamp, getattr(caching, name)), {})
+                   for name in LOCATORS]
 
 
 def cache_directory(kernel):
