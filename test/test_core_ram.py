@@ -134,7 +134,8 @@ def test_average_penetration_falls_as_the_ice_thickens():
 def test_instability_stops_the_run_with_a_clear_error():
     sim = Simulator(Scenario())
     sim.data.v[0, 0] = math.nan
-    with pytest.raises(NumericalInstabilityError, match='no results'):
+    with pytest.raises(NumericalInstabilityError,
+                       match="the ship's position is not a number; .*; no results"):
         sim.advance(10, 40e3)
 
 
@@ -142,8 +143,26 @@ def test_a_body_gaining_energy_from_nowhere_stops_the_run():
     sim = Simulator(Scenario())
     sim.add_floe(sim.bow_x + 60.0, -1.0, 10.0, 3.0)
     sim.data.v[1, 1] = 80.0
-    with pytest.raises(NumericalInstabilityError):
+    with pytest.raises(NumericalInstabilityError,
+                       match=r'floe 1 moves at \d+\.\d m/s \(no body of this model reaches '
+                             '50 m/s'):
         sim.advance(10, 40e3)
+
+
+def test_a_pitch_beyond_the_hull_model_stops_the_run():
+    sim = Simulator(Scenario())
+    sim.data.q[0, 2] = 0.35
+    with pytest.raises(NumericalInstabilityError, match=r'pitch 20\.\d deg: beyond 17\.2 deg'):
+        sim.advance(10, 40e3)
+
+
+def test_a_ship_far_too_light_for_its_thrust_is_said_to_run_away():
+    """300 t on Shirase II's hull at 40 kN/m accelerates at some 4 m/s^2: past 50 m/s in
+    seconds, whatever the time step; the error says which body and how fast."""
+    scenario = Scenario().with_values({'ice.thickness': 4.5, 'ship.displacement': 3e5})
+    with pytest.raises(NumericalInstabilityError,
+                       match=r'the ship moves at \d+\.\d m/s \(.*a ship far too light'):
+        run_campaign(scenario, 40e3, 1)
 
 
 def test_each_ram_starts_against_the_unloaded_plate():

@@ -45,7 +45,7 @@ from .model import (
 from .profile import ThicknessVariation, varied_thickness
 from .samples import REC_FLOES, REC_OUT, run_samples
 from .seat import window_column
-from .step import UNSTABLE, run_steps
+from .step import UNSTABLE, run_steps, unstable_reason
 
 #: the ice parameters an intact plate carries itself (its row: thickness, freeboard, bearing
 #: capacity, breaking length; and the along-track variation): :meth:`Simulator.set_ice`
@@ -58,7 +58,7 @@ _FRICTION = slice(OUT_FRICTION_X, OUT_FRICTION_M + 1)
 
 
 class NumericalInstabilityError(RuntimeError):
-    """The state left the model's validity (NaN, runaway pitch): results are void."""
+    """The state left the model's validity (NaN, runaway pitch or speed): results are void."""
 
 
 @dataclass(frozen=True)
@@ -270,9 +270,11 @@ class Simulator:
             left -= steps
             events += self._take_events()
             if reason == UNSTABLE:
+                d = self.data
                 raise NumericalInstabilityError(
-                    f'numerical instability at t = {self.time:.4f} s: ship state '
-                    f'{self.data.q[SHIP].tolist()}; no results are reported')
+                    f'numerical instability at t = {self.time:.4f} s: '
+                    f'{unstable_reason(d.q, d.v, d.alive)}; ship x, z, pitch '
+                    f'{d.q[SHIP].tolist()}; no results are reported')
         mean = self._mean if total is None else total / max(taken, 1)
         self.sample = self._make_sample(mean, thrust)
         return events

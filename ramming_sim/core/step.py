@@ -47,8 +47,8 @@ from .seat import roll_window
 DONE, EVENTS_FULL, UNSTABLE, BROKE = 0, 1, 2, 3
 #: |pitch| beyond this leaves the hull model (lower boundary no longer single-valued)
 MAX_PITCH = 0.3
-#: no body of this model moves faster than this (m/s); a faster one gained energy from
-#: nowhere, which only a numerical instability does
+#: no body of this model moves faster than this (m/s): a faster one gained energy from
+#: nowhere (a numerical instability), or a ship far lighter than its thrust is ran away
 MAX_SPEED = 50.0
 
 
@@ -61,6 +61,20 @@ def _unstable(q, v, alive):
         if alive[b] and not (abs(v[b, 0]) < MAX_SPEED and abs(v[b, 1]) < MAX_SPEED):
             return True
     return False
+
+
+def unstable_reason(q, v, alive):
+    """Which test of :func:`_unstable` the state fails, in words (for the error raised)."""
+    if not (np.isfinite(q[SHIP, 0]) and np.isfinite(q[SHIP, 1]) and np.isfinite(q[SHIP, 2])):
+        return "the ship's position is not a number"
+    if abs(q[SHIP, 2]) >= MAX_PITCH:
+        return (f'pitch {np.degrees(q[SHIP, 2]):.1f} deg: beyond '
+                f'{np.degrees(MAX_PITCH):.1f} deg the hull model does not hold')
+    speeds = np.where(alive, np.maximum(np.abs(v[:, 0]), np.abs(v[:, 1])), 0.0)
+    body = int(np.argmax(speeds))
+    return (f"{'the ship' if body == SHIP else f'floe {body}'} moves at {speeds[body]:.1f} "
+            f'm/s (no body of this model reaches {MAX_SPEED:g} m/s: energy from nowhere, or '
+            'a ship far too light for its thrust)')
 
 
 @njit(cache=True, inline='always')
