@@ -48,7 +48,7 @@ DONE, EVENTS_FULL, UNSTABLE, BROKE = 0, 1, 2, 3
 #: |pitch| beyond this leaves the hull model (lower boundary no longer single-valued)
 MAX_PITCH = 0.3
 #: no body of this model moves faster than this (m/s): a faster one gained energy from
-#: nowhere (a numerical instability), or a ship far lighter than its thrust is ran away
+#: nowhere (a numerical instability), or is a ship far too light for its thrust
 MAX_SPEED = 50.0
 
 
