@@ -52,29 +52,38 @@ MAX_PITCH = 0.3
 MAX_SPEED = 50.0
 
 
+#: :func:`limit_crossed`: none, or the one the state crossed first
+PHYSICAL, NOT_A_NUMBER, PITCH_LIMIT, SPEED_LIMIT = 0, 1, 2, 3
+
+
 @njit(cache=True, inline='always')
-def _unstable(q, v, alive):
-    """True when the state is not a physical one: NaN, runaway pitch or runaway speed."""
-    if not (np.isfinite(q[SHIP, 0]) and np.isfinite(q[SHIP, 1]) and abs(q[SHIP, 2]) < MAX_PITCH):
-        return True
+def limit_crossed(q, v, alive):
+    """(limit, body): PHYSICAL, or the first limit of a physical state that the state has
+    crossed: the ship's position not a number, a runaway pitch, a body (``body``) at a
+    runaway speed."""
+    if not (np.isfinite(q[SHIP, 0]) and np.isfinite(q[SHIP, 1]) and np.isfinite(q[SHIP, 2])):
+        return NOT_A_NUMBER, SHIP
+    if not abs(q[SHIP, 2]) < MAX_PITCH:
+        return PITCH_LIMIT, SHIP
     for b in range(q.shape[0]):
         if alive[b] and not (abs(v[b, 0]) < MAX_SPEED and abs(v[b, 1]) < MAX_SPEED):
-            return True
-    return False
+            return SPEED_LIMIT, b
+    return PHYSICAL, SHIP
 
 
 def unstable_reason(q, v, alive):
-    """Which test of :func:`_unstable` the state fails, in words (for the error raised)."""
-    if not (np.isfinite(q[SHIP, 0]) and np.isfinite(q[SHIP, 1]) and np.isfinite(q[SHIP, 2])):
+    """The limit :func:`limit_crossed` finds, in words (for the error raised): its own
+    Python function, so that no numba is needed for it."""
+    limit, body = limit_crossed.py_func(q, v, alive)
+    if limit == NOT_A_NUMBER:
         return "the ship's position is not a number"
-    if abs(q[SHIP, 2]) >= MAX_PITCH:
+    if limit == PITCH_LIMIT:
         return (f'pitch {np.degrees(q[SHIP, 2]):.1f} deg: beyond '
                 f'{np.degrees(MAX_PITCH):.1f} deg the hull model does not hold')
-    speeds = np.where(alive, np.maximum(np.abs(v[:, 0]), np.abs(v[:, 1])), 0.0)
-    body = int(np.argmax(speeds))
-    return (f"{'the ship' if body == SHIP else f'floe {body}'} moves at {speeds[body]:.1f} "
-            f'm/s (no body of this model reaches {MAX_SPEED:g} m/s: energy from nowhere, or '
-            'a ship far too light for its thrust)')
+    speed = max(abs(v[body, 0]), abs(v[body, 1]))
+    return (f"{'the ship' if body == SHIP else f'floe {body}'} moves at {speed:.1f} m/s (no "
+            f'body of this model reaches {MAX_SPEED:g} m/s: energy from nowhere, or a ship '
+            'far too light for its thrust)')
 
 
 @njit(cache=True, inline='always')
@@ -210,7 +219,7 @@ def run_steps(m, d, thrust, n_steps, mean):
             _flexure(m, d.out, d.plate, d.columns)
             roll_window(m, d.plate, d.columns, d.channel, world_hull[world_hull.shape[0] - 1, 0])
         mean += d.out
-        if _unstable(d.q, d.v, d.alive):
+        if limit_crossed(d.q, d.v, d.alive)[0] != PHYSICAL:
             mean /= k + 1
             return k + 1, UNSTABLE
         stop_here = broke and m.stop_at_break > 0.0
