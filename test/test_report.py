@@ -135,3 +135,28 @@ def test_bad_input_exits_2_with_one_line(tmp_path, capsys):
         assert main(args) == 2
         err = capsys.readouterr().err
         assert len(err.strip().splitlines()) == 1
+
+
+def test_csv_round_trip_keeps_the_readings_and_says_why_no_band(run, tmp_path, capsys):
+    """The export writes the bag's EM readings as they are, empty between them: a simulated
+    ship's sensor, behind the stem, reads 0 m (the open channel), so the CSV's report, which
+    has no scenario record for the plate thickness the bag's report takes, says why its rams
+    are in no band of Table 3."""
+    path, _, log, _ = run
+    out = tmp_path / 'log.csv'
+    assert main(['export', str(path), '-o', str(out)]) == 0
+    with open(out, newline='') as stream:
+        written = [r[6] for r in list(csv.reader(stream))[1:]]
+    assert [float(c) for c in written if c] == log.thickness.values.tolist()
+    assert set(written) == {'', '0.000'}
+    capsys.readouterr()
+    assert main(['report', str(path), '--out', str(tmp_path / 'bag_report')]) == 0
+    from_bag_lines = capsys.readouterr().out.splitlines()
+    assert any(line.startswith(' 4.0-4.5   simulated     2 ') for line in from_bag_lines)
+    assert not any('no band' in line for line in from_bag_lines)
+    assert main(['report', str(out), '--out', str(tmp_path / 'csv_report')]) == 0
+    printed = capsys.readouterr().out.splitlines()
+    band_header = next(i for i, line in enumerate(printed) if line.lstrip().startswith('band'))
+    assert printed[band_header + 1].startswith(
+        'rams 1, 2 in no band: the log has no ice thickness reading above 0 m during them and '
+        'no scenario record to give the plate thickness')

@@ -1,6 +1,11 @@
 """``ramming-sim export BAG -o log.csv``: a bag as Shirase II's ship-monitoring CSV.
 
-See :mod:`ramming_sim.logs.monitoring` for the columns. A damaged bag is
+See :mod:`ramming_sim.logs.monitoring` for the columns. The EM column holds
+the bag's ``ice_thickness`` readings as they are (0 m is a reading of open
+water; a simulated ship's sensor, behind the stem, reads 0 m throughout) and
+is empty between them. The bag's scenario record has no place in the layout,
+so the report of the CSV has no plate thickness to put its rams in bands by,
+as the report of the bag has (it says so). A damaged bag is
 exported as far as it is readable, with a warning; an unreadable one exits 2
 (:func:`ramming_sim.cli.main.main`). ``-o`` never replaces an existing file
 unless ``--overwrite`` is given, and never the bag itself.

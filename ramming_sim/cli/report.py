@@ -1,7 +1,8 @@
 """``ramming-sim report LOG [--out DIR] [--measured]``: Table 3 and the figures of a run.
 
 LOG is a bag (directory or .mcap) or a CSV in the ship-monitoring layout of
-``ramming-sim export``. Prints the rams and the per-band table; with
+``ramming-sim export``. Prints the rams and the per-band table (and which
+rams are in no band for want of an ice thickness, and why); with
 ``--measured`` the paper's measured Table 3 is set beside it. Writes the PNG
 figures of :mod:`ramming_sim.logs.plots` into DIR (default ``<LOG>_report``)
 and, for a bag, every ram's figures and GIF of :mod:`ramming_sim.logs.ram_figures`.

@@ -13,6 +13,7 @@ import glob
 import heapq
 import io
 import os
+import stat
 import struct
 
 from mcap.data_stream import ReadDataStream
@@ -58,6 +59,25 @@ class Topic:
     count: int
 
 
+#: what a path that is neither a directory nor a regular file is: (st_mode test, name)
+_SPECIAL_FILES = ((stat.S_ISCHR, 'a character device'), (stat.S_ISBLK, 'a block device'),
+                  (stat.S_ISFIFO, 'a FIFO'), (stat.S_ISSOCK, 'a socket'))
+
+
+def special_file(path):
+    """What ``path`` is if it exists and is neither a directory nor a regular file, else None.
+
+    For a message: ``/dev/null`` is 'a character device', not a missing bag.
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return None
+    if stat.S_ISDIR(mode) or stat.S_ISREG(mode):
+        return None
+    return next((name for test, name in _SPECIAL_FILES if test(mode)), 'a special file')
+
+
 def mcap_path(path):
     """The .mcap file of a bag directory (per its metadata.yaml, else the only one), or path."""
     if os.path.isdir(path):
@@ -72,6 +92,9 @@ def mcap_path(path):
                 raise BagError(f'{path}: a bag directory needs one .mcap file, '
                                f'found {len(files)}') from None
             return files[0]
+    special = special_file(path)
+    if special:
+        raise BagError(f'{path}: {special}, neither a bag directory nor an .mcap file')
     if not os.path.isfile(path):
         raise BagError(f'{path}: no such bag or .mcap file')
     return path

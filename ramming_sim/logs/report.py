@@ -22,7 +22,10 @@ campaign and the autopilot measure them; penetration(n) = arrival(n) -
 arrival(n-1). A ram's ice thickness is the median of the positive readings of
 the electromagnetic sensor in it; if the sensor saw no ice (in 2D the sensor
 behind the stem looks at the open channel), the plate thickness of the
-scenario record; for a CSV without readings, none.
+scenario record; for a CSV without readings, none: such a ram is in no band,
+and the report says so under Table 3 (:func:`unbanded_line`). A CSV exported
+from a simulated bag is such a CSV: its EM column holds the sensor's 0 m
+readings, and the layout has no place for the scenario record.
 """
 
 import csv
@@ -234,6 +237,18 @@ def band_lines(simulated, measured=None):
     return lines
 
 
+def unbanded_line(ram_list):
+    """Why rams without an ice thickness are in no band of Table 3, in one line, or None."""
+    missing = [str(r.index) for r in ram_list if math.isnan(r.thickness)]
+    if not missing:
+        return None
+    rams, them = ('ram', 'it') if len(missing) == 1 else ('rams', 'them')
+    return (f'{rams} {", ".join(missing)} in no band: the log has no ice thickness reading '
+            f'above 0 m during {them} and no scenario record to give the plate thickness (a '
+            "simulated ship's EM sensor, behind the stem, reads 0 m: the open channel; the "
+            'bag has the record)')
+
+
 def ice_line(log):
     """The ice of a bag's scenario record in one line, or None for a log without one.
 
@@ -262,10 +277,13 @@ def ice_line(log):
 
 
 def table(log, ram_list, measured=None):
-    """The report's text as lines: the ice of the run, the per-ram table, Table 3 per band."""
-    ice = ice_line(log)
+    """The report's text as lines: the ice of the run, the per-ram table, Table 3 per band.
+
+    Under Table 3, which rams it leaves out for want of an ice thickness, and why.
+    """
+    ice, unbanded = ice_line(log), unbanded_line(ram_list)
     return (([ice, ''] if ice else []) + ram_lines(ram_list, log) + ['']
-            + band_lines(bands(ram_list), measured))
+            + band_lines(bands(ram_list), measured) + ([unbanded] if unbanded else []))
 
 
 def figures(log, ram_list, out):
@@ -298,6 +316,13 @@ def is_monitoring_csv(path):
 
 def load(path):
     """A ShipLog of a monitoring CSV (``*.csv``) or of a bag (directory or .mcap)."""
+    from .bag_reader import BagError, special_file
     from .monitoring import read_csv
     from .shiplog import from_bag
-    return read_csv(path) if is_monitoring_csv(path) else from_bag(path)
+    if is_monitoring_csv(path):
+        return read_csv(path)
+    special = special_file(path)
+    if special:
+        raise BagError(f'{path}: {special}, neither a bag directory, an .mcap file nor a '
+                       'monitoring CSV (*.csv)')
+    return from_bag(path)

@@ -9,7 +9,8 @@ gravity's, the sensor's offset is a constant shift), with x measured from
 the first reading. The EM sensor reads snow + ice, so the scenario's snow
 depth is taken off each reading (the ice is what the plate is made of). The
 result is a :class:`~ramming_sim.core.profile.ThicknessProfile` of the ice
-for the simulator.
+for the simulator. A file saved with a UTF-8 byte order mark (as spreadsheets
+save CSV) reads as one without.
 """
 
 import csv
@@ -41,7 +42,7 @@ def read_thickness_profile(path, flag='--thickness-profile', snow=0.0):
 
 def _read(path, snow):
     try:
-        with open(path, newline='', encoding='utf-8') as stream:
+        with open(path, newline='', encoding='utf-8-sig') as stream:
             rows = (row for row in csv.reader(stream) if row)
             header = tuple(c.strip() for c in next(rows, ()))
             monitoring = header[:len(COLUMNS)] == COLUMNS
