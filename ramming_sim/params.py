@@ -8,6 +8,7 @@ its ROS parameter name and its key in ``config/shirase_ii.yaml``.
 
 from dataclasses import asdict, dataclass, field, fields, replace
 import math
+import re
 
 
 class ParameterError(ValueError):
@@ -33,11 +34,15 @@ class Limit:
         left = '(' if self.low_open else '['
         return f'{left}{self.low:g}, {self.high:g}]'
 
+    def text_with_unit(self):
+        """:meth:`text` and the unit, none for a pure number (unit ``'1'``)."""
+        return self.text() if self.unit == '1' else f'{self.text()} {self.unit}'
+
     def check(self, value, name):
         """``value`` if it is finite and admitted, else ParameterError naming ``name``."""
         if not math.isfinite(value) or not self.admits(value):
             raise ParameterError(f'{name} = {value!r} is outside the allowed range '
-                                 f'{self.text()} {self.unit} ({self.description})')
+                                 f'{self.text_with_unit()} ({self.description})')
         if self.whole and value != math.floor(value):
             raise ParameterError(f'{name} = {value!r} must be a whole number in '
                                  f'{self.text()} ({self.description})')
@@ -51,14 +56,20 @@ def _p(default, low, high, unit, description, low_open=True, whole=False):
 
 
 def _yaml_hint(value):
-    """Why a number came as text: YAML 1.1 reads ``1e-3`` (no point) as a string."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
+    """Why a number came as text: YAML 1.1 reads ``1e-3`` (no point) as a string, and a
+    quoted number is a string too. Nothing for other values (``True``, a word)."""
+    if not isinstance(value, str):
         return ''
-    mantissa, _, exponent = repr(number).partition('e')
-    written = mantissa + ('' if '.' in mantissa else '.0') + (f'e{exponent}' if exponent else '')
-    return f' (YAML 1.1 reads an exponent without a decimal point as text: write {written})'
+    text = value.strip()
+    if re.fullmatch(r'[-+]?[0-9]+[eE][-+]?[0-9]+', text):
+        mantissa, _, exponent = text.lower().partition('e')
+        return (' (YAML 1.1 reads an exponent without a decimal point as text: write '
+                f'{mantissa}.0e{exponent})')
+    try:
+        float(text)
+    except ValueError:
+        return ''
+    return f' (a quoted number is text: write {text} without the quotes)'
 
 
 class _Validated:

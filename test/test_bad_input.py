@@ -496,3 +496,150 @@ def test_full_disk_under_campaign_bag_keeps_what_was_written(tmp_path):
     assert bag.damage and held > 1000
     assert sum(1 for _ in bag.messages()) == held
     assert SCENARIO_RECORD in bag.metadata
+
+
+# --- an output on an input ------------------------------------------------------------
+
+PROFILE_ROWS = 'x [m],ice thickness [m]\n0,4.0\n500,4.2\n'
+
+
+def _profile_named_by(tmp_path):
+    """A thickness profile and a scenario file that names it (both inputs of a command)."""
+    profile, config = tmp_path / 'profile.csv', tmp_path / 'scenario.yaml'
+    profile.write_text(PROFILE_ROWS)
+    config.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n'
+                      f'      thickness_profile: {profile}\n')
+    return profile, config
+
+
+@pytest.mark.parametrize('which', ['profile', 'config', 'default config'])
+def test_campaign_history_on_an_input_is_refused_with_overwrite(which, tmp_path, capsys):
+    """``--overwrite`` replaces old outputs, never the file the scenario is read from."""
+    from ramming_sim.scenario_file import DEFAULT_FILE
+    profile, config = _profile_named_by(tmp_path)
+    target = {'profile': profile, 'config': config, 'default config': Path(DEFAULT_FILE)}[which]
+    scenario = [] if which == 'default config' else ['--config', config]
+    before = digest(target)
+    refused(capsys, ['campaign', *QUICK['campaign'], *scenario, '--history', target,
+                     '--overwrite'], '--history', target, 'is or is inside the input')
+    assert digest(target) == before
+
+
+def test_sweep_out_on_the_profile_its_config_names_is_refused(tmp_path, capsys):
+    profile, config = _profile_named_by(tmp_path)
+    before = digest(profile)
+    refused(capsys, ['sweep', '--rams', '1', '--no-progress', '--config', config,
+                     '--out', tmp_path / 'profile', '--overwrite'], '--out', 'profile.csv')
+    assert digest(profile) == before
+
+
+def test_validate_out_holding_its_config_under_a_name_it_writes_is_refused(tmp_path, capsys):
+    config = tmp_path / 'validate.json'     # a scenario file (YAML) by a name validate writes
+    config.write_text('/**/ramming_sim:\n  ros__parameters:\n    ice:\n      friction: 0.1\n')
+    before = digest(config)
+    refused(capsys, ['validate', *QUICK['validate'], '--config', config, '--out', tmp_path,
+                     '--overwrite'], '--out', 'validate.json', 'an input of the command')
+    assert digest(config) == before
+
+
+def test_a_failed_write_names_the_flag_and_the_path(capsys):
+    line = refused(capsys, ['campaign', *QUICK['campaign'], '--history', '/dev/full',
+                            '--overwrite'], '--history', '/dev/full')
+    assert 'No space left on device' in line
+
+
+def test_sweep_out_with_a_table_suffix_names_the_pair(tmp_path, capsys):
+    assert main(['sweep', *QUICK['sweep'], '--out', str(tmp_path / 't.json')]) == 0
+    capsys.readouterr()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ['t.csv', 't.json']
+
+
+# --- one value given twice, or given and dropped ---------------------------------------
+
+@pytest.mark.parametrize('argv, names', [
+    (['--thickness', '5', '--ice-thickness', '3'], ['--thickness', '--ice-thickness']),
+    (['--initial-speed', '4', '--sim-initial-speed', '2'],
+     ['--initial-speed', '--sim-initial-speed']),
+    (['--ice-thickness', '3', '--set', 'ice.thickness=5'], ['--ice-thickness', '--set']),
+    (['--sim-ram-time-limit', '3', '--set', 'sim.ram_time_limit=30'],
+     ['--sim-ram-time-limit', '--set']),
+    (['--ship-resistance-coefficient', '1e5'], ['--ship-resistance-coefficient', '--resistance']),
+    (['--set', 'model=extended'], ['--set model=extended', '--model']),
+    (['--set', 'ice.thickness_profile=/x.csv'], ['ice.thickness_profile', '--thickness-profile']),
+    (['--rams', '100000'], ['--rams', '10000']),
+])
+def test_campaign_refuses_a_value_it_would_drop(argv, names, capsys):
+    refused(capsys, ['campaign', '--rams', '1', *argv], *names)
+
+
+def test_campaign_keeps_a_resistance_coefficient_with_resistance(capsys):
+    """With ``--resistance`` the coefficient is the user's, and it slows the ram down."""
+    def arrival(*extra):
+        assert main(['campaign', '--rams', '1', '--sim-ram-time-limit', '3', '--json',
+                     *extra]) == 0
+        return json.loads(capsys.readouterr().out)['rams'][0]['arrival_point_m']
+    assert arrival('--resistance', '--ship-resistance-coefficient', '1e5') < arrival()
+
+
+@pytest.mark.parametrize('argv, names', [
+    (['--set', 'ice.thickness=3'], ['ice.thickness', 'Table 3']),
+    (['--ice-thickness', '3'], ['--ice-thickness', 'Table 3']),
+    (['--sim-initial-speed', '3'], ['--sim-initial-speed', 'Table 3']),
+    (['--samples', '100000'], ['--samples', '10000']),
+    (['--snow-fraction', '0.99'], ['--snow-fraction 0.99', 'ice thickness range [0.1, 30] m']),
+])
+def test_validate_refuses_what_its_protocol_sets_or_cannot_take(argv, names, capsys):
+    refused(capsys, ['validate', '--samples', '1', '--bands', '4.5', '--no-progress', *argv],
+            *names)
+
+
+@pytest.mark.parametrize('vary, names', [
+    ('ice.friction=uniform:-1e308,1e308', ['HI - LO', '[0, 1]']),
+    ('ice.friction=uniform:5,6', ['ice.friction in [0, 1]']),
+])
+def test_sweep_vary_out_of_reach_is_refused_with_the_range(vary, names, capsys):
+    line = refused(capsys, ['sweep', *QUICK['sweep'][2:], '--samples', '2', '--vary', vary],
+                   *names)
+    assert '] 1' not in line      # a pure number has no unit to print
+
+
+def test_vary_draws_a_count_as_whole_numbers():
+    from ramming_sim.batch.montecarlo import parse_vary, sample_cases
+    cases = sample_cases(SCENARIO, [parse_vary('sim.max_floes=uniform:10,20')], 20, 0, 40, 1)
+    drawn = [case.values['sim.max_floes'] for case in cases]
+    assert all(value == int(value) and 10 <= value <= 20 for value in drawn)
+    assert len(set(drawn)) > 3
+
+
+@pytest.mark.parametrize('value, hint', [
+    ('true', None), ('"4"', 'write 4 without the quotes'), ('5e-1', 'write 5.0e-1'),
+    ('thick', None),
+])
+def test_a_scenario_value_that_is_not_a_number_gets_the_right_hint(value, hint, tmp_path,
+                                                                   capsys):
+    path = tmp_path / 'scenario.yaml'
+    path.write_text(f'/**/ramming_sim:\n  ros__parameters:\n    ice:\n      thickness: {value}\n')
+    line = refused(capsys, ['campaign', *QUICK['campaign'], '--config', path],
+                   'ice.thickness: expected a number')
+    assert (hint in line) if hint else '(' not in line
+
+
+def test_the_config_help_states_the_defaults_a_partial_file_gets():
+    """``--config``'s help says where the built-in defaults differ from the default file."""
+    import dataclasses
+
+    from ramming_sim.cli.main import build_parser
+    from ramming_sim.scenario_file import DEFAULT_FILE, read_parameters
+    parser = build_parser('campaign')
+    sub = next(a for a in parser._actions if a.dest == 'command').choices['campaign']
+    text = next(a.help for a in sub._actions if a.dest == 'config')
+    in_file, built_in = read_parameters(DEFAULT_FILE), Scenario()
+    differ = sorted(f'{group}.{f.name}' for group in ('ship', 'ice', 'water', 'sim')
+                    for f in dataclasses.fields(getattr(built_in, group))
+                    if in_file.get(f'{group}.{f.name}') not in
+                    (None, getattr(getattr(built_in, group), f.name)))
+    assert differ == ['ice.thickness', 'ship.resistance_coefficient']
+    for name in differ:
+        group, field = name.split('.')
+        assert (f'{name}, {getattr(getattr(built_in, group), field):g}' in text
+                and f'against {in_file[name]:g}' in text), name

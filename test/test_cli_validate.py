@@ -310,8 +310,8 @@ def test_model_choices_come_from_the_presets():
 
 
 @pytest.mark.parametrize('args, message', [
-    (['--samples', '0'], '--samples 0: must be at least 1'),
-    (['--samples', '-2'], '--samples -2: must be at least 1'),
+    (['--samples', '0'], '--samples 0: must be between 1 and 10000'),
+    (['--samples', '-2'], '--samples -2: must be between 1 and 10000'),
     (['--seed', '-1'], '--seed -1: must be 0 or more'),
     (['--jobs', '0'], '--jobs 0: must be at least 1'),
     (['--snow-fraction', '1'], '--snow-fraction 1: must be in [0, 1)'),

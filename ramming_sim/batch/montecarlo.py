@@ -5,14 +5,14 @@ from ``numpy.random.default_rng(seed)``, so a seed gives the same cases on
 any machine. A sample the scenario refuses (a value outside its parameter's
 allowed range, or ice denser than water) is drawn again: the distributions
 are truncated to what the model admits rather than clipped, which would pile
-samples up on the limits.
+samples up on the limits. A count or a seed takes the nearest whole number of each draw.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import ParameterError, names
+from ..params import ParameterError, limit_of, names
 from .cases import BatchInputError, Case
 
 #: draws of one sample before the distribution is declared incompatible with the limits
@@ -31,9 +31,12 @@ class Distribution:
     b: float
 
     def draw(self, rng):
+        """One value; the nearest whole number for a count or a seed (``Limit.whole``)."""
         if self.kind == 'normal':
-            return float(rng.normal(self.a, self.b))
-        return float(rng.uniform(self.a, self.b))
+            value = float(rng.normal(self.a, self.b))
+        else:
+            value = float(rng.uniform(self.a, self.b))
+        return float(round(value)) if limit_of(self.name).whole else value
 
 
 def parse_vary(text):
@@ -58,6 +61,9 @@ def parse_vary(text):
         raise BatchInputError(f'{flag}: the standard deviation must not be negative')
     if kind == 'uniform' and b < a:
         raise BatchInputError(f'{flag}: uniform needs LO <= HI')
+    if kind == 'uniform' and not np.isfinite(b - a):
+        raise BatchInputError(f'{flag}: HI - LO is beyond the largest number; give a '
+                              f'range within {limit_of(name).text_with_unit()}')
     return Distribution(name, kind, a, b)
 
 
@@ -74,8 +80,10 @@ def sample_cases(base, distributions, samples, seed, thrust_kn, rams):
             except ParameterError:
                 continue
         else:
+            ranges = ', '.join(f'{d.name} in {limit_of(d.name).text()}' for d in distributions)
             raise BatchInputError(f'--vary: {MAX_REDRAWS} draws in a row fell outside the '
-                                  f'allowed ranges ({", ".join(d.name for d in distributions)})')
+                                  f'allowed ranges ({ranges}) or gave a scenario the model '
+                                  'refuses; give distributions within them')
         cases.append(Case(index=index, scenario=scenario, thrust_kn=thrust_kn, rams=rams,
                           values=values))
     return cases

@@ -9,10 +9,22 @@ The local pool starts its workers from a ``forkserver``: a clean
 single-threaded process, so nothing of the parent's threads or locks is
 forked, which has preloaded :mod:`.warm` (the compiled kernels, from numba's
 on-disk cache), so a worker is ready as soon as it is forked.
+
+On Ctrl-C (SIGINT to the whole process group) only the parent acts, else
+each process would print a traceback of its own: the forkserver starts
+ignoring SIGINT (:func:`_start_forkserver`), as do the workers it forks, and
+the workers ignore it anyway (:func:`ignore_interrupt`, their initializer,
+for a forkserver started elsewhere); the parent's
+KeyboardInterrupt stops the pool (:func:`_stop`), as does any other early end
+(a case's exception): no worker goes on running a case nobody waits for, or
+outlives the command.
 """
 
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import closing
 import multiprocessing
+from multiprocessing import forkserver
+import signal
 
 from ..core import NumericalInstabilityError
 from ..core.ram import campaign_summary, run_campaign
@@ -50,17 +62,57 @@ def _in_process(cases, worker):
         yield worker(case)
 
 
+def ignore_interrupt():
+    """The pool's initializer: a worker ignores SIGINT, which its parent handles."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _start_forkserver(context):
+    """Start the forkserver, preloading :mod:`.warm`, ignoring SIGINT from its first instruction.
+
+    An ignored signal stays ignored across exec (a caught one does not, nor
+    does a blocked one in a process spawned by Python), and Python keeps an
+    inherited SIG_IGN: so a Ctrl-C in the forkserver's start-up, or while it
+    loads the kernels, is no traceback. Here SIGINT is ignored only while the
+    forkserver is spawned (not while it loads: that wait is the first
+    worker's), and blocked meanwhile, so that one sent then is not lost but
+    comes at the unblock, to the handler set back. A forkserver running is kept.
+    """
+    context.set_forkserver_preload([f'{__package__}.warm'])
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        forkserver.ensure_running()
+    finally:
+        signal.signal(signal.SIGINT, handler)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+def _stop(pool):
+    """Cancel the cases not started, end the workers running one and reap them all.
+
+    SIGTERM, since they ignore SIGINT. ProcessPoolExecutor has no call that
+    ends its workers before Python 3.14 (``terminate_workers``): its table of
+    processes it is. The pool sees them gone and shuts down.
+    """
+    for process in list((pool._processes or {}).values()):
+        process.terminate()
+    pool.shutdown(wait=True, cancel_futures=True)
+
+
 def _local_pool(cases, jobs, worker):
     context = multiprocessing.get_context('forkserver')
-    context.set_forkserver_preload([f'{__package__}.warm'])
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+    _start_forkserver(context)
+    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=context,
+                               initializer=ignore_interrupt)
+    try:
         futures = [pool.submit(worker, case) for case in cases]
-        try:
-            for future in as_completed(futures):
-                yield future.result()
-        finally:
-            for future in futures:
-                future.cancel()
+        for future in as_completed(futures):
+            yield future.result()
+    except BaseException:   # Ctrl-C, a case's exception, or closed before the last result
+        _stop(pool)
+        raise
+    pool.shutdown()
 
 
 def _dask(cases, address, worker):
@@ -95,10 +147,15 @@ def run_cases(cases, jobs=1, scheduler=None, progress=True, worker=run_case):
         results = _in_process(cases, worker)
     bar = ProgressBar(len(cases)) if progress else None
     rows = []
-    for row in results:
-        rows.append(row)
-        if bar is not None:
-            bar.advance()
-    if bar is not None:
-        bar.close()
+    # closed on any end, a Ctrl-C's too: the pool stops now, not when collected; the bar's
+    # line is ended, so that what follows it (the one line of an interrupt) has its own
+    with closing(results):
+        try:
+            for row in results:
+                rows.append(row)
+                if bar is not None:
+                    bar.advance()
+        finally:
+            if bar is not None:
+                bar.close()
     return sorted(rows, key=lambda row: row['case'])

@@ -10,6 +10,7 @@ campaign reports it), ``avg_max_pitch_deg``, ``penetration_m_ram2`` ..
 
 import csv
 import json
+import os
 
 from .montecarlo import spread
 
@@ -36,8 +37,12 @@ def csv_row(row, header):
 
 
 def table_paths(prefix):
-    """The JSON and CSV paths of ``--out PREFIX``."""
-    return f'{prefix}.json', f'{prefix}.csv'
+    """The JSON and CSV paths of ``--out PREFIX``; a PREFIX that ends in ``.json`` or
+    ``.csv`` names one of the two (``--out sweep.json``: sweep.json and sweep.csv)."""
+    stem, extension = os.path.splitext(prefix)
+    if extension not in ('.json', '.csv'):
+        stem = prefix
+    return f'{stem}.json', f'{stem}.csv'
 
 
 def write_table(prefix, document, rams):

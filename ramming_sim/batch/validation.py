@@ -134,6 +134,11 @@ def scenario_for_em_thickness(em_thickness, scenario, snow_fraction=None):
     if snow >= em_thickness:
         raise BatchInputError(f'ice.snow_thickness = {snow:g} m is not below the EM reading '
                               f'{em_thickness:g} m (snow + ice) of a drawn ram; give less snow')
+    ice = limit_of('ice.thickness')
+    if snow_fraction is not None and not ice.admits(em_thickness - snow):
+        raise BatchInputError(f'--snow-fraction {snow_fraction:g} leaves {em_thickness - snow:.3g}'
+                              f' m of ice of the EM reading {em_thickness:g} m of a drawn ram, '
+                              f'outside the ice thickness range {ice.text()} m; give less snow')
     return scenario.with_values({'ice.thickness': em_thickness - snow,
                                  'ice.snow_thickness': snow})
 

@@ -9,7 +9,10 @@ The outputs are checked before the first ram (:mod:`.outputs`): an existing
 (``ram<N>_speed_pitch.png``, ..., ``ram<N>.gif``, whatever N, as ``report``
 counts them: another campaign's would be mixed with this one's), is refused
 unless ``--overwrite``; other files in DIR are fine. A full disk under
-``--bag`` ends the campaign with exit 2, the bag readable up to it.
+``--bag`` ends the campaign with exit 2, the bag readable up to it. Ctrl-C
+ends it with exit 130 and one line: the bag, closed as on a normal end, holds
+the run up to it (``report`` finds the rams finished); the table, the history
+and the figures are not written.
 
 On a thickness profile (``--thickness-profile``, else the ``--config`` file's
 ``ice.thickness_profile``) the profile replaces ``ice.thickness``: a thickness
@@ -23,15 +26,27 @@ import csv
 import json
 import sys
 
+from ..batch.cases import MAX_VALUES
 from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
 from ..params import check_ram_thrust
-from .outputs import add_overwrite_argument, distinct, new_file, new_files_in, writable_dir
+from ..user_error import UserError
+from .outputs import (
+    add_overwrite_argument,
+    distinct,
+    new_file,
+    new_files_in,
+    writable_dir,
+    writing,
+)
 from .paths import PathArgument
 from .scenario_args import (
     add_resistance_argument,
     add_scenario_arguments,
     check_no_thickness_with,
+    flag_of,
+    input_files,
+    named_on_command_line,
     read_profile_of,
     scenario_from_args,
     scenario_parameters,
@@ -62,15 +77,34 @@ def add_arguments(parser):
     add_scenario_arguments(parser)
 
 
+#: a campaign's own flags, each with the parameter it sets, which no scenario flag may set too
+OWN_FLAGS = (('thickness', '--thickness', 'ice.thickness'),
+             ('initial_speed', '--initial-speed', 'sim.initial_speed'))
+RESISTANCE = 'ship.resistance_coefficient'
+
+
 def campaign_scenario(args, parameters=None):
-    """The scenario of a campaign command line (``parameters``: its scenario file's, if read)."""
-    extra = {}
-    if args.thickness is not None:
-        extra['ice.thickness'] = args.thickness
-    if args.initial_speed is not None:
-        extra['sim.initial_speed'] = args.initial_speed
+    """The scenario of a campaign command line (``parameters``: its scenario file's, if read).
+
+    A parameter given twice on the command line (``--thickness`` and
+    ``--ice-thickness``), or a resistance coefficient without ``--resistance``
+    (which the campaign would set to 0), is refused: one would be dropped unsaid.
+    """
+    extra, named = {}, named_on_command_line(args)
+    for attribute, flag, name in OWN_FLAGS:
+        value = getattr(args, attribute)
+        if value is None:
+            continue
+        if name in named:
+            raise UserError(f'{flag} and {flag_of(name)} (or --set {name}) both give {name}; '
+                            'give one of the two')
+        extra[name] = value
     if not args.resistance:
-        extra['ship.resistance_coefficient'] = 0.0
+        if RESISTANCE in named:
+            raise UserError(f'{flag_of(RESISTANCE)} (or --set {RESISTANCE}): the campaign '
+                            'runs without open-water resistance, as the paper; add '
+                            '--resistance to keep it')
+        extra[RESISTANCE] = 0.0
     return scenario_from_args(args, extra, parameters)
 
 
@@ -110,8 +144,9 @@ def write_figures(out_dir, campaign, scenario):
 
 
 def run(args):
-    if args.rams < 1:
-        print('ramming-sim campaign: --rams must be at least 1', file=sys.stderr)
+    if not 1 <= args.rams <= MAX_VALUES:
+        print(f'ramming-sim campaign: --rams must be between 1 and {MAX_VALUES}',
+              file=sys.stderr)
         return 2
     check_ram_thrust(args.thrust, '--thrust')
     parameters = scenario_parameters(args)
@@ -123,11 +158,13 @@ def run(args):
     distinct(('--history', args.history), ('--bag', args.bag), ('--figures', args.figures))
     if profile_path:
         profile = read_profile_of(args, profile_path, scenario.ice.snow_thickness)
+    inputs = input_files(args, profile_path)
     if args.history:
-        new_file(args.history, '--history', args.overwrite)
+        new_file(args.history, '--history', args.overwrite, inputs)
     if args.figures:
         from ..logs.ram_figures import FILE_PATTERNS
-        new_files_in(args.figures, '--figures', args.overwrite, patterns=FILE_PATTERNS)
+        new_files_in(args.figures, '--figures', args.overwrite, patterns=FILE_PATTERNS,
+                     inputs=inputs)
         writable_dir(args.figures, '--figures')
     recorder = None
     if args.bag:
@@ -142,15 +179,22 @@ def run(args):
     except NumericalInstabilityError as error:
         print(f'ramming-sim campaign: {error}', file=sys.stderr)
         return 3
+    except KeyboardInterrupt:       # the bag is closed below, as on a normal end
+        bag = '' if recorder is None else f'the bag {args.bag} holds the run up to it; '
+        print(f'ramming-sim campaign: interrupted; {bag}no table, history or figures written',
+              file=sys.stderr)
+        return 130
     finally:
         if recorder is not None:
-            recorder.close()
+            with recorder.writer.hold:      # closed whole even if the Ctrl-C comes now
+                recorder.close()
     result = campaign_summary(scenario, args.thrust, campaign)
     if profile_path:        # the ice was the profile's, not the ice.thickness it replaces
         del result['thickness_m']
         result = {'thickness_profile': profile_path, **result}
     if args.history:
-        write_history(args.history, campaign.history)
+        with writing('--history', args.history):
+            write_history(args.history, campaign.history)
     if args.figures:
         write_figures(args.figures, campaign, scenario)
     if args.json:

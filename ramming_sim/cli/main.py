@@ -9,10 +9,21 @@ traceback: a :class:`~ramming_sim.params.ParameterError`, a
 :class:`~ramming_sim.user_error.UserError` (unreadable bag or CSV, bad flag,
 unwritable output, empty path, full disk) or an ``OSError`` of a
 file, all turned into that line here, the parser's own included.
+
+Ctrl-C (SIGINT) ends any command the same way: ``ramming-sim COMMAND:
+interrupted`` (or the command's own line saying what it leaves, as
+``campaign --bag`` does), exit code 130 (128 + SIGINT, as a shell reports a
+command a signal ended), no traceback. The first SIGINT raises
+KeyboardInterrupt; any later one is ignored, so that it cannot cut short what
+the first set going (a pool's workers stopped, a bag closed, the interpreter's
+shutdown) into a traceback.
+The handler is set even over an inherited SIG_IGN, which Python keeps (a
+command a non-interactive shell starts in the background ignores SIGINT).
 """
 
 import argparse
 import importlib
+import signal
 import sys
 
 #: subcommand name -> one-line help
@@ -25,6 +36,16 @@ COMMANDS = {
     'demo': 'the main job: sim, autopilot and recorder as ROS processes, then the report',
     'soak': 'hours of ramming in-process under the autopilot: memory, non-finite state, errors',
 }
+
+
+#: exit code of a command ended by Ctrl-C
+EXIT_INTERRUPTED = 130
+
+
+def _interrupt(number, frame):
+    """The first SIGINT: KeyboardInterrupt, and every later one ignored."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    raise KeyboardInterrupt
 
 
 def _module(name):
@@ -46,6 +67,22 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     # the top-level parser has no option with a value: the first word is the command
     command = next((arg for arg in argv if not arg.startswith('-')), None)
+    previous = signal.signal(signal.SIGINT, _interrupt)
+    try:
+        return _run(argv, command)
+    except KeyboardInterrupt:
+        program = 'ramming-sim' if command is None else f'ramming-sim {command}'
+        print(f'{program}: interrupted', file=sys.stderr)
+        return EXIT_INTERRUPTED
+    finally:
+        # main() called in-process: the handler as it was; after an interrupt SIGINT stays
+        # ignored, up to the exit (a traceback of the interpreter's shutdown else)
+        if signal.getsignal(signal.SIGINT) is _interrupt:
+            signal.signal(signal.SIGINT, previous)
+
+
+def _run(argv, command):
+    """The command of ``argv`` (named ``command``): its exit code, bad input refused."""
     parser = build_parser(command)
     from ..nodes.command_line import refuse
     from ..user_error import UserError

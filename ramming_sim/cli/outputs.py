@@ -6,12 +6,14 @@ an existing file unless ``--overwrite`` is given (never the command's own
 input) and a place where no file can be created; :func:`new_files_in`
 refuses a directory that already holds a file the command would write into
 it; :func:`distinct` refuses two outputs on one path; :func:`writable_dir`
-creates a directory and proves it writable. They
+creates a directory and proves it writable; :func:`writing` names the flag and
+the path of a write that fails (a full disk). They
 raise a :class:`~ramming_sim.user_error.UserError` naming the flag and the
 path. Every output flag parses with :class:`~.paths.PathArgument`, which refuses
 an empty path (``--out ''``), that would otherwise read as no output at all.
 """
 
+import contextlib
 import os
 import re
 import tempfile
@@ -56,25 +58,39 @@ def new_file(path, flag, overwrite=False, inputs=()):
     _probe(os.path.dirname(path), flag, path)
 
 
-def new_files_in(directory, flag, overwrite=False, names=(), patterns=()):
+def new_files_in(directory, flag, overwrite=False, names=(), patterns=(), inputs=()):
     """Refuse ``flag``'s ``directory`` if it holds a file the command would write into it.
 
     Those are ``names`` and the names that match one of ``patterns`` (regular
     expressions of a whole name); other files in it are fine. Unless
     ``overwrite``, an existing one is refused; a directory by such a name always
-    is. Nothing is created: a directory that does not exist holds nothing.
+    is, and so is one of the command's ``inputs``, overwrite or not. Nothing is
+    created: a directory that does not exist holds nothing.
     """
     if not os.path.isdir(directory):
         return
     for name in sorted(os.listdir(directory)):
         if name not in names and not any(re.fullmatch(p, name) for p in patterns):
             continue
-        if os.path.isdir(os.path.join(directory, name)):
+        path = os.path.join(directory, name)
+        if os.path.isdir(path):
             raise UserError(f'{flag} {directory}: {name} in it is a directory, where the '
                             'command writes a file; give another directory')
+        if any(_within(path, i) for i in inputs):
+            raise UserError(f'{flag} {directory}: {name} in it is an input of the command, '
+                            'which it would write over; give another directory')
         if not overwrite:
             raise UserError(f'{flag} {directory}: {name} exists in it; refusing to overwrite '
                             'it (--overwrite replaces it)')
+
+
+@contextlib.contextmanager
+def writing(flag, path):
+    """A failed write of ``flag``'s ``path`` (a full disk) as a UserError naming both."""
+    try:
+        yield
+    except OSError as error:
+        raise UserError(f'{flag} {path}: cannot write it ({error.strerror or error})') from None
 
 
 def distinct(*outputs):

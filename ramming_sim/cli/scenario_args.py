@@ -17,7 +17,10 @@ def add_scenario_arguments(parser):
     """``--config FILE``, ``--set NAME=VALUE`` and one flag per parameter."""
     group = parser.add_argument_group('scenario (defaults: config/shirase_ii.yaml)')
     group.add_argument('--config', metavar='FILE', action=PathArgument,
-                       help='scenario file in the ros__parameters form')
+                       help='scenario file in the ros__parameters form, in place of '
+                       "config/shirase_ii.yaml: what it leaves out takes the built-in default "
+                       "(ramming_sim/params.py; it differs from that file's in ice.thickness, "
+                       '4.5 m against 4.0, and ship.resistance_coefficient, 0 against 1460)')
     group.add_argument('--model', choices=sorted(PRESETS), default=None,
                        help="model preset (docs/model.md); default: the file's model: key, "
                        f'else {DEFAULT_MODEL}')
@@ -55,17 +58,34 @@ def scenario_from_args(args, extra=None, parameters=None):
         name, sep, value = item.partition('=')
         if not sep:
             raise ParameterError(f'--set {item}: expected NAME=VALUE')
-        try:
-            overrides[name.strip()] = float(value)
-        except ValueError:
-            raise ParameterError(f'{name.strip()}: expected a number, got {value!r}') from None
+        overrides[name.strip()] = _number_of_set(name.strip(), value)
     for name in names():
         value = getattr(args, name, None)
         if value is not None:
+            if name in overrides:
+                raise ParameterError(f'{flag_of(name)} and --set {name} both give {name}; '
+                                     'give one of the two')
             overrides[name] = value
     overrides.update(extra or {})
     return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS,
                          model=getattr(args, 'model', None), parameters=parameters)
+
+
+#: the scenario file's keys that are not numbers, and how a command line gives each instead
+TEXT_KEYS = {'model': 'give --model NAME',
+             node_settings.PROFILE: "give campaign's --thickness-profile CSV, or name it in "
+                                    'a --config file'}
+
+
+def _number_of_set(name, value):
+    """The number of ``--set NAME=VALUE``; a key that takes text has a flag of its own."""
+    try:
+        return float(value)
+    except ValueError:
+        if name in TEXT_KEYS:
+            raise ParameterError(f'--set {name}={value}: --set takes numbers; '
+                                 f'{TEXT_KEYS[name]}') from None
+        raise ParameterError(f'{name}: expected a number, got {value!r}') from None
 
 
 def named_on_command_line(args):
@@ -106,6 +126,12 @@ def read_profile_of(args, path, snow):
     return read_thickness_profile(
         path, '--thickness-profile' if getattr(args, 'thickness_profile', None)
         else f'{args.config or "the scenario file"}: ice.thickness_profile:', snow)
+
+
+def input_files(args, profile=None):
+    """The files a command line's scenario is read from: its scenario file (the default one
+    without ``--config``) and the thickness profile ``profile``, if any. No output may be one."""
+    return [path for path in (args.config or DEFAULT_FILE, profile) if path]
 
 
 def check_no_thickness_with(args, path, flag=None):

@@ -10,7 +10,8 @@ rules, open-water resistance 0 unless ``--resistance``), on the thickness
 profile the ``--config`` file's ``ice.thickness_profile`` names, if it names
 one: the profile replaces ``ice.thickness``, so setting or drawing that too
 is refused. ``--out PREFIX`` is checked before the first case: a directory
-is refused (PREFIX names files), existing tables unless ``--overwrite``.
+is refused (PREFIX names files; ``--out t.json`` is ``--out t``), existing
+tables unless ``--overwrite``, and the scenario file or profile always.
 """
 
 from dataclasses import replace
@@ -24,13 +25,14 @@ from ..batch.runner import run_cases
 from ..batch.table import monte_carlo_spread, table_paths, write_table
 from ..params import check_ram_thrust
 from .campaign import campaign_scenario
-from .outputs import add_overwrite_argument, new_file
+from .outputs import add_overwrite_argument, new_file, writing
 from .paths import PathArgument
 from .scenario_args import (
     add_pool_arguments,
     add_resistance_argument,
     add_scenario_arguments,
     check_no_thickness_with,
+    input_files,
     named_on_command_line,
     read_profile_of,
     scenario_parameters,
@@ -83,8 +85,6 @@ def _check(args):
     if args.out is not None and (args.out.endswith(os.sep) or os.path.isdir(args.out)):
         raise BatchInputError(f'--out {args.out}: a directory, not a file name; give PREFIX, '
                               'a file name (the sweep writes PREFIX.json and PREFIX.csv)')
-    for path in table_paths(args.out) if args.out else ():
-        new_file(path, '--out', args.overwrite)
 
 
 def _check_varied(varied, fixed):
@@ -135,6 +135,8 @@ def build_cases(args):
               for value in parse_values('--thrust', args.thrust_values)]
     distributions = [parse_vary(text) for text in args.vary]
     profile = thickness_profile_of(args, parameters)
+    for path in table_paths(args.out) if args.out else ():
+        new_file(path, '--out', args.overwrite, input_files(args, profile))
     if profile:
         given = ('--thickness' if thickness is not None
                  else '--vary ice.thickness' if 'ice.thickness' in [d.name for d in distributions]
@@ -197,7 +199,9 @@ def run(args):
     if monte_carlo is not None:
         document['monte_carlo'] = {**monte_carlo, 'spread': monte_carlo_spread(rows)}
     if args.out:
-        for path in write_table(args.out, document, args.rams):
+        with writing('--out', args.out):
+            paths = write_table(args.out, document, args.rams)
+        for path in paths:
             print(f'{PROG}: wrote {path}', file=sys.stderr)
     if args.json:
         print(json.dumps(document))

@@ -26,7 +26,7 @@ import json
 import os
 import sys
 
-from ..batch.cases import BatchInputError, parse_values
+from ..batch.cases import MAX_VALUES, BatchInputError, parse_values
 from ..batch.runner import run_cases
 from ..batch.validation import (
     PROPERTY_SPREADS,
@@ -38,12 +38,14 @@ from ..batch.validation import (
     trends,
 )
 from .campaign import campaign_scenario
-from .outputs import add_overwrite_argument, new_files_in, writable_dir
+from .outputs import add_overwrite_argument, new_files_in, writable_dir, writing
 from .paths import PathArgument
 from .scenario_args import (
     add_pool_arguments,
     add_resistance_argument,
     add_scenario_arguments,
+    flag_of,
+    input_files,
     model_of,
     named_in_config_file,
     named_on_command_line,
@@ -106,9 +108,18 @@ def _check_no_profile(args, parameters):
                               'without one')
 
 
+#: what the protocol sets itself for each ram, which the command line may not set too
+PROTOCOL_SETS = ('ice.thickness', 'sim.initial_speed')
+
+
 def _check(args):
-    if args.samples < 1:
-        raise BatchInputError(f'--samples {args.samples}: must be at least 1 (rams per band)')
+    if not 1 <= args.samples <= MAX_VALUES:
+        raise BatchInputError(f'--samples {args.samples}: must be between 1 and {MAX_VALUES} '
+                              '(rams per band)')
+    for name in PROTOCOL_SETS:
+        if name in named_on_command_line(args):
+            raise BatchInputError(f'{flag_of(name)} (or --set {name}): validate takes each '
+                                  "ram's from its band of Table 3; leave it out")
     if args.seed < 0:
         raise BatchInputError(f'--seed {args.seed}: must be 0 or more')
     if args.snow_fraction is not None and not 0.0 <= args.snow_fraction < 1.0:
@@ -132,7 +143,8 @@ def validate(args):
                          'ice.snow_thickness' in chosen)
     if args.out is not None:
         # before any ram: an --out that cannot be written, or holds a file of ours
-        new_files_in(args.out, '--out', args.overwrite, names=out_files())
+        new_files_in(args.out, '--out', args.overwrite, names=out_files(),
+                     inputs=input_files(args))
         writable_dir(args.out, '--out')
     rams = draw_protocol(bands, base, args.samples, args.seed, args.snow_fraction)
     rows = run_cases(rams, jobs=args.jobs or 1, scheduler=args.scheduler,
@@ -217,7 +229,9 @@ def run(args):
         print(f'{PROG}: {error}', file=sys.stderr)
         return 2
     if args.out:
-        for path in write_out(args.out, document, rows, bands):
+        with writing('--out', args.out):
+            paths = write_out(args.out, document, rows, bands)
+        for path in paths:
             print(f'{PROG}: wrote {path}', file=sys.stderr)
     if args.json:
         print(json.dumps(document))

@@ -11,11 +11,17 @@ only the chunk being filled; small chunks keep that loss small. A failed write
 (a full disk) raises :class:`BagWriteError` once, naming the file and how many
 messages it holds readable; the file is left as it is, a cut bag the reader
 reads up to the failure (the summary and ``metadata.yaml`` cannot be written).
+A Ctrl-C (SIGINT) that comes while the writer writes waits for the end of that
+write (:class:`InterruptHold`): its KeyboardInterrupt cannot cut a record in
+two, so the caller can still close the bag whole, as the campaign does (its
+own steps of closing held too, with :attr:`BagWriter.hold`).
 """
 
 from contextlib import contextmanager
 import os
 import shutil
+import signal
+import threading
 
 from mcap.writer import CompressionType, Writer
 import yaml
@@ -30,6 +36,45 @@ CHUNK_SIZE = 64 * 1024
 _INFINITE = {'sec': 9223372036, 'nsec': 854775807}
 _COMPRESSION = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
                 'none': CompressionType.NONE}
+
+
+class InterruptHold:
+    """``with hold:`` holds SIGINT back to its end (nested: the outermost end), then delivers it.
+
+    Installed for a writer's life, over the handler there was, which gets every
+    SIGINT: at once outside a block, else at the block's end. Setting a handler
+    is a system call, and a bag takes tens of thousands of writes; so once, not
+    per write. In the main thread over a Python handler only: elsewhere Python
+    raises no KeyboardInterrupt (no handler of its own, or not in this thread).
+    """
+
+    def __init__(self):
+        self.depth = 0
+        self.held = False
+        self.previous = None
+        if (threading.current_thread() is threading.main_thread()
+                and callable(signal.getsignal(signal.SIGINT))):
+            self.previous = signal.signal(signal.SIGINT, self._handle)
+
+    def _handle(self, number, frame):
+        if self.depth:
+            self.held = True
+        else:
+            self.previous(number, frame)
+
+    def __enter__(self):
+        self.depth += 1
+
+    def __exit__(self, *exception):
+        self.depth -= 1
+        if self.held and not self.depth:
+            self.held = False
+            self.previous(signal.SIGINT, None)
+
+    def remove(self):
+        """Give the handler back, unless another was set since (that one stays)."""
+        if self.previous is not None and signal.getsignal(signal.SIGINT) == self._handle:
+            signal.signal(signal.SIGINT, self.previous)
 
 
 class BagExistsError(FileExistsError):
@@ -103,6 +148,7 @@ class BagWriter:
         self.file_name = os.path.basename(self.path.rstrip(os.sep)) + '_0.mcap'
         self.closed = False
         self.failed = None      # the BagWriteError once a write failed
+        self.hold = InterruptHold()     # with writer.hold: a Ctrl-C waits for the end
         self._stream = _DirectFile(os.path.join(self.path, self.file_name))
         self._writer = Writer(self._stream, chunk_size=chunk_size,
                               compression=_COMPRESSION[compression])
@@ -115,14 +161,21 @@ class BagWriter:
 
     @contextmanager
     def _guard(self):
-        """Turn a failed write into one :class:`BagWriteError`; the file stays as written."""
+        """Turn a failed write into one :class:`BagWriteError`; the file stays as written.
+
+        A Ctrl-C in the block waits for its end: a KeyboardInterrupt in the MCAP
+        writer would leave a record half written, or written but not in the
+        index that closing writes.
+        """
         if self.failed is not None:
             raise self.failed
         try:
-            yield
+            with self.hold:
+                yield
         except OSError as error:
             self._stream.close()
             self.closed = True
+            self.hold.remove()
             file = os.path.join(self.path, self.file_name)
             self.failed = BagWriteError(
                 f'{(error.strerror or str(error)).lower()} writing {error.filename or file}: '
@@ -143,18 +196,18 @@ class BagWriter:
                 {'offered_qos_profiles': yaml.safe_dump(profiles, sort_keys=False).strip()
                  if profiles else '',
                  'topic_type_hash': type_hash(type_name)})
-        self._topics[topic] = [channel, type_name, profiles, 0]
+            self._topics[topic] = [channel, type_name, profiles, 0]
 
     def write(self, topic, log_time, data, publish_time=None):
         """One serialized message; times in ns (simulated time for this package's bags)."""
         entry = self._topics[topic]
-        entry[3] += 1
-        with self._guard():
+        with self._guard():     # the count and times too: metadata.yaml counts what was written
+            entry[3] += 1
             self._writer.add_message(entry[0], log_time=log_time, data=bytes(data),
                                      publish_time=log_time if publish_time is None
                                      else publish_time, sequence=entry[3])
-        self._start = log_time if self._start is None else min(self._start, log_time)
-        self._end = log_time if self._end is None else max(self._end, log_time)
+            self._start = log_time if self._start is None else min(self._start, log_time)
+            self._end = log_time if self._end is None else max(self._end, log_time)
 
     def add_metadata(self, name, data):
         """An MCAP metadata record (string keys and values), e.g. the scenario."""
@@ -189,13 +242,18 @@ class BagWriter:
         if self.closed:
             return
         info = self.bag_info()
-        with self._guard():
-            self._writer.add_metadata('rosbag2', {'serialized_metadata': yaml.safe_dump(
-                info, sort_keys=False)})
-            self._writer.finish()
-            tmp = os.path.join(self.path, 'metadata.yaml.tmp')
-            with open(tmp, 'w', encoding='utf-8') as stream:
-                yaml.safe_dump({'rosbag2_bagfile_information': info}, stream, sort_keys=False)
-        self._stream.close()
-        self.closed = True
-        os.replace(tmp, os.path.join(self.path, 'metadata.yaml'))
+        try:
+            with self.hold:        # to metadata.yaml: a Ctrl-C now waits for the bag's end
+                with self._guard():
+                    self._writer.add_metadata('rosbag2', {
+                        'serialized_metadata': yaml.safe_dump(info, sort_keys=False)})
+                    self._writer.finish()
+                    tmp = os.path.join(self.path, 'metadata.yaml.tmp')
+                    with open(tmp, 'w', encoding='utf-8') as stream:
+                        yaml.safe_dump({'rosbag2_bagfile_information': info}, stream,
+                                       sort_keys=False)
+                self._stream.close()
+                self.closed = True
+                os.replace(tmp, os.path.join(self.path, 'metadata.yaml'))
+        finally:
+            self.hold.remove()

@@ -128,7 +128,7 @@ def check_setting(name, setting, value):
     number = isinstance(value, int) if integer else isinstance(value, (int, float))
     if isinstance(value, bool) or not number:
         raise ParameterError(f'{name}: expected {"an integer" if integer else "a number"} in '
-                             f'{lim.text()} {lim.unit}, got {value!r}')
+                             f'{lim.text_with_unit()}, got {value!r}')
     return lim.check(value if integer else float(value), name)
 
 
