@@ -573,12 +573,14 @@ def test_campaign_refuses_a_value_it_would_drop(argv, names, capsys):
 
 
 def test_campaign_keeps_a_resistance_coefficient_with_resistance(capsys):
-    """With ``--resistance`` the coefficient is the user's, and it slows the ram down."""
+    """With ``--resistance`` the coefficient is the user's, and it slows the ram down; without,
+    a 0 is what the campaign sets anyway."""
     def arrival(*extra):
         assert main(['campaign', '--rams', '1', '--sim-ram-time-limit', '3', '--json',
                      *extra]) == 0
         return json.loads(capsys.readouterr().out)['rams'][0]['arrival_point_m']
     assert arrival('--resistance', '--ship-resistance-coefficient', '1e5') < arrival()
+    assert arrival('--set', 'ship.resistance_coefficient=0') == arrival()    # as the campaign's
 
 
 @pytest.mark.parametrize('argv, names', [

@@ -87,8 +87,9 @@ def campaign_scenario(args, parameters=None):
     """The scenario of a campaign command line (``parameters``: its scenario file's, if read).
 
     A parameter given twice on the command line (``--thickness`` and
-    ``--ice-thickness``), or a resistance coefficient without ``--resistance``
-    (which the campaign would set to 0), is refused: one would be dropped unsaid.
+    ``--ice-thickness``), or a resistance coefficient other than 0 without
+    ``--resistance`` (which the campaign would set to 0), is refused: one would
+    be dropped unsaid.
     """
     extra, named = {}, named_on_command_line(args)
     for attribute, flag, name in OWN_FLAGS:
@@ -100,7 +101,8 @@ def campaign_scenario(args, parameters=None):
                             'give one of the two')
         extra[name] = value
     if not args.resistance:
-        if RESISTANCE in named:
+        given = RESISTANCE in named and scenario_from_args(args, parameters=parameters)
+        if given and given.ship.resistance_coefficient:
             raise UserError(f'{flag_of(RESISTANCE)} (or --set {RESISTANCE}): the campaign '
                             'runs without open-water resistance, as the paper; add '
                             '--resistance to keep it')
