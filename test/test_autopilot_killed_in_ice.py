@@ -223,9 +223,19 @@ def test_autopilot_killed_in_ice_contact_and_restarted(ros_env, tmp_path):
         # the resumption to the first period the sim applied the new order in (/thrust of
         # the same period; the autopilot decided on samples before it, however long DDS took
         # to match it to the sim, and however far the watch's newest /clock trailed the sim)
+        # (each pair of the probe's odom and thrust is looked at once: a predicate that went
+        # over every message heard at each spin slowed the probe, under load, below the
+        # sim's rate, and it never caught up with the take-over)
+        paired = {'next': 0, 'at': None}
+
         def applied_at():
-            return next((_stamp_ns(odom) for odom, thrust in zip(heard('/odom'), heard('/thrust'))
-                         if _stamp_ns(odom) > paused_at and thrust.data != AHEAD), None)
+            odoms, thrusts = probe.received['/odom'], probe.received['/thrust']
+            while paired['at'] is None and paired['next'] < min(len(odoms), len(thrusts)):
+                (_, odom), (_, thrust) = odoms[paired['next']], thrusts[paired['next']]
+                paired['next'] += 1
+                if _stamp_ns(odom) > paused_at and thrust.data != AHEAD:
+                    paired['at'] = _stamp_ns(odom)
+            return paired['at']
         assert spin_until(lambda: applied_at() is not None, 60.0)
         decided_by = applied_at()
         taken_over = [m for m in heard('/odom') if paused_at < _stamp_ns(m) < decided_by]
