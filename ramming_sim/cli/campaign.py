@@ -29,7 +29,7 @@ import sys
 from ..batch.cases import MAX_VALUES
 from ..core import NumericalInstabilityError
 from ..core.ram import HISTORY_FIELDS, campaign_summary, run_campaign
-from ..params import check_ram_thrust
+from ..params import check_ram_thrust, limit_of
 from ..user_error import UserError
 from .outputs import (
     add_overwrite_argument,
@@ -44,6 +44,7 @@ from .scenario_args import (
     add_resistance_argument,
     add_scenario_arguments,
     check_no_thickness_with,
+    command_line_values,
     flag_of,
     input_files,
     named_on_command_line,
@@ -101,8 +102,8 @@ def campaign_scenario(args, parameters=None):
                             'give one of the two')
         extra[name] = value
     if not args.resistance:
-        given = RESISTANCE in named and scenario_from_args(args, parameters=parameters)
-        if given and given.ship.resistance_coefficient:
+        given = command_line_values(args).get(RESISTANCE, 0.0)
+        if limit_of(RESISTANCE).check(given, RESISTANCE):      # its range first, as before
             raise UserError(f'{flag_of(RESISTANCE)} (or --set {RESISTANCE}): the campaign '
                             'runs without open-water resistance, as the paper; add '
                             '--resistance to keep it')
@@ -188,8 +189,7 @@ def run(args):
         return 130
     finally:
         if recorder is not None:
-            with recorder.writer.hold:      # closed whole even if the Ctrl-C comes now
-                recorder.close()
+            recorder.close()        # whole, even if the Ctrl-C comes now
     result = campaign_summary(scenario, args.thrust, campaign)
     if profile_path:        # the ice was the profile's, not the ice.thickness it replaces
         del result['thickness_m']

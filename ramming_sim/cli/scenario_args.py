@@ -53,6 +53,15 @@ def scenario_from_args(args, extra=None, parameters=None):
 
     ``parameters``: the file's, if :func:`scenario_parameters` has read them.
     """
+    overrides = command_line_values(args)
+    overrides.update(extra or {})
+    return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS,
+                         model=getattr(args, 'model', None), parameters=parameters)
+
+
+def command_line_values(args):
+    """{dotted name: value} of the parameters the command line sets: ``--set``, then the
+    flags; a parameter given by both is refused (one of the two would be dropped)."""
     overrides = {}
     for item in args.set:
         name, sep, value = item.partition('=')
@@ -66,9 +75,7 @@ def scenario_from_args(args, extra=None, parameters=None):
                 raise ParameterError(f'{flag_of(name)} and --set {name} both give {name}; '
                                      'give one of the two')
             overrides[name] = value
-    overrides.update(extra or {})
-    return load_scenario(args.config, overrides, allowed_extra=NODE_SETTINGS,
-                         model=getattr(args, 'model', None), parameters=parameters)
+    return overrides
 
 
 #: the scenario file's keys that are not numbers, and how a command line gives each instead

@@ -116,8 +116,9 @@ def _check(args):
     if not 1 <= args.samples <= MAX_VALUES:
         raise BatchInputError(f'--samples {args.samples}: must be between 1 and {MAX_VALUES} '
                               '(rams per band)')
+    named = named_on_command_line(args)
     for name in PROTOCOL_SETS:
-        if name in named_on_command_line(args):
+        if name in named:
             raise BatchInputError(f'{flag_of(name)} (or --set {name}): validate takes each '
                                   "ram's from its band of Table 3; leave it out")
     if args.seed < 0:

@@ -75,8 +75,13 @@ class CampaignBagRecorder:
                               ns, build_serialized(topic.name, sim, ns))
 
     def close(self):
-        """Finish the bag with the ram start times; after a failed write, leave it as it is."""
-        if self.writer.failed is None:
-            self.writer.add_metadata(CAMPAIGN_RECORD,
-                                     campaign_record(self.thrust or 0.0, self.ram_starts))
-        self.writer.close()
+        """Finish the bag with the ram start times; after a failed write, leave it as it is.
+
+        A Ctrl-C meanwhile waits for the end (:attr:`BagWriter.hold`): between the
+        record and the close it would leave the bag without its summary.
+        """
+        with self.writer.hold:
+            if self.writer.failed is None:
+                self.writer.add_metadata(CAMPAIGN_RECORD,
+                                         campaign_record(self.thrust or 0.0, self.ram_starts))
+            self.writer.close()
